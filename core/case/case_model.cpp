@@ -17,7 +17,8 @@ Planform make_planform(const WingSpec& w) {
   throw std::logic_error("unknown planform kind");
 }
 
-std::shared_ptr<const Motion> make_motion(const MotionSpec& m, const Planform& planform) {
+// A free wing ([coupling] wing = "free") is driven at the root only: the structure twists it.
+std::shared_ptr<const Motion> make_motion(const MotionSpec& m, const Planform& planform, bool prescribed_twist) {
   switch (m.kind) {
     case MotionKind::Fixed: return std::make_shared<FixedMotion>();
     case MotionKind::Heave: return heave_motion(m.amplitude, m.frequency_hz, m.phase);
@@ -27,8 +28,8 @@ std::shared_ptr<const Motion> make_motion(const MotionSpec& m, const Planform& p
     }
     case MotionKind::RootAngles: {
       std::optional<SpanwiseTwist> twist;
-      if (m.angles.twist && m.twist_eta.empty()) twist.emplace(m.angles.twist, planform.span());
-      if (m.angles.twist && !m.twist_eta.empty())
+      if (prescribed_twist && m.angles.twist && m.twist_eta.empty()) twist.emplace(m.angles.twist, planform.span());
+      if (prescribed_twist && m.angles.twist && !m.twist_eta.empty())
         twist.emplace(m.angles.twist, planform.span(), m.twist_eta, m.twist_fraction, m.twist_profile_where);
       return std::make_shared<RootAngleMotion>(
           RootAngleMotion::Angles{m.angles.psi, m.angles.theta, m.angles.phi}, Vec3::Zero(), std::move(twist));
@@ -48,7 +49,7 @@ CaseModel build_case_model(const CaseSpec& spec) {
       throw InputError(spec.file.string(), 0, e.what());
     }
   }();
-  auto motion = make_motion(spec.motion, planform);
+  auto motion = make_motion(spec.motion, planform, spec.coupling.condition == WingCondition::Forced);
   return CaseModel{std::move(planform), std::move(lattice), std::move(motion), spec.wing.wings()};
 }
 

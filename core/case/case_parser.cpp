@@ -1,6 +1,7 @@
 // load_case(): the top level of a CASE.toml, one section parser per table (core/case/case_sections.hpp).
 #include "core/case/case_sections.hpp"
 #include "core/common/errors.hpp"
+#include "core/coupling/coupling_options.hpp"
 #include "core/structure/structure_options.hpp"
 
 namespace flapsim {
@@ -10,14 +11,11 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
   const TomlSection top(root, file.string(), "");
   const std::filesystem::path dir = file.parent_path();
 
-  // The aeroelastic coupling of issue 5, reserved so that its keys are not taken for misspellings.
-  if (top.has("coupling")) top.fail("coupling", "this version of flapsim does not read this section yet");
-
   CaseSpec c;
   c.file = file;
   c.name = top.optional_string("name").value_or(file.stem().string());
   top.optional_string("description");
-  for (const char* section : {"flow", "wing", "lattice", "motion", "wake", "time", "structure"}) top.has(section);
+  for (const char* section : {"flow", "wing", "lattice", "motion", "wake", "time", "structure", "coupling"}) top.has(section);
   top.reject_unknown_keys();  // a misspelt section is named before it is reported missing
 
   const TomlSection flow = top.table("flow");
@@ -30,6 +28,12 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
   if (auto wake = top.optional_table("wake")) c.wake = parse_wake_section(*wake);
   c.time = parse_time_section(top.table("time"), c.motion);
   if (auto structure = top.optional_table("structure")) c.structure = parse_structure_section(*structure, dir);
+  if (auto coupling = top.optional_table("coupling")) {
+    if (!c.structure) top.fail("coupling", "needs a [structure] section: the wing's finite-element model");
+    c.coupling = parse_coupling_section(*coupling);
+    if (c.coupling.condition == WingCondition::Free && c.motion.kind != MotionKind::RootAngles)
+      coupling->fail("wing", "a free wing is driven at the root: [motion] kind must be \"root_angles\"");
+  }
   return c;
 }
 

@@ -9,6 +9,9 @@
 #include "core/common/errors.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/forces_csv.hpp"
+#include "core/coupling/inertial_loads.hpp"
+#include "core/model/wing_model.hpp"
+#include "core/structure/fe_mass_properties.hpp"
 
 namespace flapsim {
 
@@ -30,9 +33,30 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
 CaseRun::CaseRun(CaseSpec spec) : spec_(std::move(spec)), model_(build_case_model(spec_)) {
   try {
     solver_ = std::make_unique<AeroSolver>(aero_config(spec_, model_));
-  } catch (const InputError& e) {  // the solver knows its setting, not the file it came from
+    if (spec_.structure) {
+      const WingModel wing = load_wing_model(spec_.structure->model_or_moth());
+      wing_mass_ = fe_mass_properties(wing);
+      if (spec_.coupling.condition == WingCondition::Free)
+        coupler_ = std::make_unique<FreeWingCoupler>(*solver_, assemble_fe_model(wing, *spec_.structure), spec_.coupling);
+    }
+  } catch (const InputError& e) {  // the solver and the coupling know their setting, not the file
     throw InputError(spec_.file.string(), 0, e.what());
   }
+}
+
+WingBeatRow CaseRun::wing_beat_row(const AeroSolution& s) const {
+  WingBeatRow r;
+  r.step = s.step;
+  r.t = s.time;
+  const SignalValue phi = spec_.motion.angles.phi ? spec_.motion.angles.phi->at(s.time) : SignalValue{};
+  r.phi = phi.value;
+  r.phi_rate = phi.rate;
+  r.aero = s.totals.force_i;
+  if (wing_mass_) {
+    const Vec3 right = rigid_inertial_force(wing_mass_->mass, {wing_mass_->x_cg, wing_mass_->y_cg}, s.wings.front().pose);
+    r.inertial = spec_.wing.symmetric ? Vec3(2 * right.x(), 0.0, 2 * right.z()) : right;  // the image: y -> -y
+  }
+  return r;
 }
 
 RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
@@ -48,26 +72,50 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   summary.reference_area = solver_->reference_area();
   summary.axes = wind_axes(solver_->config().freestream.velocity());
   summary.rows.reserve(spec_.time.steps);
-  if (spec_.structure)
-    summary.warnings.push_back("[structure] is not used by run: the wing stays rigid (the coupling is issue 5)");
+  if (coupler_ && spec_.motion.angles.twist)
+    summary.warnings.push_back("[coupling] wing = \"free\": the prescribed twist is not applied (the structure twists the wing)");
   if (spec_.motion.periodic() && spec_.time.steps * spec_.time.dt < summary.period)
     summary.warnings.push_back("the run is shorter than one cycle: the statistics cover every step");
 
   const auto start = std::chrono::steady_clock::now();
   ForcesCsvWriter forces(out.file("forces.csv"));
   summary.outputs.push_back("forces.csv");
+  const bool flapping = spec_.motion.kind == MotionKind::RootAngles;
+  std::optional<WingBeatCsvWriter> beat_csv;
+  if (flapping) {
+    beat_csv.emplace(out.file("wing_beat.csv"));
+    summary.outputs.push_back("wing_beat.csv");
+  }
+  std::vector<WingBeatRow> beat_rows;
   std::optional<SnapshotWriter> frames;
   AeroSnapshot snapshot;
+  std::string first_nonconvergence;
   try {
     for (int k = 0; k < spec_.time.steps; ++k) {
-      solver_->solve();
+      std::optional<CouplingStepReport> coupling;
+      if (coupler_)
+        coupling = coupler_->iterate(*solver_);
+      else
+        solver_->solve();
+      WingBeatRow beat = wing_beat_row(solver_->last_solution());
+      if (coupling) {
+        beat.iterations = coupling->iterations;
+        beat.converged = coupling->converged;
+        beat.tip_deflection = coupling->tip_deflection;
+        if (!coupling->converged && first_nonconvergence.empty())
+          first_nonconvergence = describe_nonconvergence(*coupling, beat.t, spec_.coupling);
+      } else {
+        beat.iterations = 1;
+      }
       solver_->commit(&snapshot);
+      if (coupler_) coupler_->accept();
       ForceRow row{snapshot.step, snapshot.time, snapshot.totals};
       if (k == options.fault_step) row.loads.force_i.x() = std::numeric_limits<double>::quiet_NaN();
       if (!row.finite())
         throw NumericalError("step " + std::to_string(row.step) + " (t = " + format_number(row.t) +
                              " s): the loads are not finite");
       forces.write(row);
+      if (beat_csv) beat_csv->write(beat);
       if (options.snapshots) {
         if (!frames) {
           frames.emplace(out.file("snapshots.bin"),
@@ -77,11 +125,20 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
         frames->write(aero_frame(snapshot));
       }
       summary.rows.push_back(row);
+      beat_rows.push_back(beat);
       if (options.on_step) options.on_step(k + 1);
     }
   } catch (const NumericalError& e) {
     summary.status = "numerical_error";
     summary.error = e.what();
+  }
+  if (flapping) {
+    const std::size_t first = statistics_window_start(beat_rows.size(), summary.period, summary.dt);
+    const double work = first < beat_rows.size() ? solver_->work(beat_rows[first].t, beat_rows.back().t) : 0.0;
+    summary.wing_beat = summarize_wing_beat(beat_rows, first, work);
+    if (summary.wing_beat->nonconverged_steps > 0)
+      summary.warnings.push_back(std::to_string(summary.wing_beat->nonconverged_steps) +
+                                 " steps did not converge; the first: " + first_nonconvergence);
   }
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.outputs.push_back("summary.json");

@@ -1,5 +1,7 @@
 // A case run through the unsteady vortex-lattice solver into an output directory: forces.csv row by row,
-// snapshots.bin frame by frame, summary.json at the end (docs/outputs.md). Everything the solver checks is
+// snapshots.bin frame by frame, wing_beat.csv for root-angle motions, summary.json at the end
+// (docs/outputs.md). With [structure] the wing's mass gives the inertial force; with [coupling] wing =
+// "free" each step iterates the elastic deflection (core/coupling/free_wing_coupler.hpp). Everything is
 // validated when the CaseRun is made, before anything is written.
 #pragma once
 
@@ -9,6 +11,7 @@
 #include "core/aero/aero_solver.hpp"
 #include "core/case/case_model.hpp"
 #include "core/case/case_spec.hpp"
+#include "core/coupling/free_wing_coupler.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/output/run_summary.hpp"
 
@@ -39,9 +42,13 @@ class CaseRun {
   RunSummary run(StagedOutput& out, const CaseRunOptions& options);
 
  private:
+  WingBeatRow wing_beat_row(const AeroSolution& solution) const;
+
   CaseSpec spec_;
   CaseModel model_;
   std::unique_ptr<AeroSolver> solver_;
+  std::optional<FeMassProperties> wing_mass_;  // with [structure]: of the right wing
+  std::unique_ptr<FreeWingCoupler> coupler_;   // a free wing
 };
 
 }  // namespace flapsim

@@ -12,6 +12,7 @@
 #include "core/aero/aero_config.hpp"
 #include "core/geometry/lattice.hpp"
 #include "core/kinematics/periodic_signal.hpp"
+#include "core/coupling/coupling_options.hpp"
 #include "core/structure/structure_options.hpp"
 
 namespace flapsim {
@@ -98,6 +99,7 @@ struct CaseSpec {
   WakeSpec wake;
   TimeSpec time;
   std::optional<StructureOptions> structure;  // [structure] (core/structure/structure_options.hpp), if given
+  CouplingOptions coupling;                   // [coupling]; needs [structure] (core/coupling/coupling_options.hpp)
 };
 
 // Reads and validates a case. Throws InputError "<file>:<line>: [section] key: <what was expected>" for the

@@ -83,10 +83,4 @@ Eigen::VectorXd FlexibleWing::inertial_load(const WingPose& pose, const Eigen::V
   return load;
 }
 
-Vec3 FlexibleWing::inertial_force(const WingPose& pose) const {
-  const AffineAcceleration f = rigid_acceleration_field(pose);
-  const Vec3 a_cm = f.a_origin + f.A * Vec3(mass_.x_cg, mass_.y_cg, 0.0);
-  return -mass_.mass * (pose.T_ia * a_cm);
-}
-
 }  // namespace flapsim

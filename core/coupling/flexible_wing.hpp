@@ -39,8 +39,6 @@ class FlexibleWing {
   // q = K^-1 load.
   Eigen::VectorXd deflection(const Eigen::VectorXd& load) const { return solver_.solve(load); }
 
-  // The rigid wing's inertial (d'Alembert) force, -m a_cm, in {i}, N.
-  Vec3 inertial_force(const WingPose& pose) const;
   const FeMassProperties& mass() const { return mass_; }
 
  private:

@@ -9,24 +9,11 @@
 #include <vector>
 
 #include "core/aero/aero_solver.hpp"
+#include "core/coupling/coupling_options.hpp"
 #include "core/coupling/flexible_wing.hpp"
 
 namespace flapsim {
 
-struct CouplingOptions {
-  SplineOptions spline;
-  double tolerance = 0.01;  // on |F_k - F_(k-1)| / |F_k|, the wing's aerodynamic force between iterations
-  int max_iterations = 30;
-  // q <- q + w (K^-1 load - q): w starts at `relaxation`, in (0, 1], and then follows Aitken's dynamic
-  // relaxation (Irons & Tuck 1969; Kuttler & Wall 2008), which keeps the iteration stable when the
-  // aerodynamic loads depend strongly on the deflection and its rate (a light wing, a short step).
-  double relaxation = 0.5;
-  bool stop_on_nonconvergence = false;  // false: continue with a warning counted in the summary
-  // Whether the lattice's boundary condition sees the deflection rate (q - q_prev) / dt. Smith's Eqs. (10)-(11)
-  // take the deformation rates as zero, and a quasi-static structure (no inertia of its own) given its
-  // rate jumps at an impulsive start and stiffens the iteration as 1 / dt: off by default.
-  bool deflection_rate = false;
-};
 
 // What one step's iteration did.
 struct CouplingStepReport {

@@ -17,4 +17,9 @@ AffineAcceleration rigid_acceleration_field(const WingPose& pose) {
   return {T_ai * pose.acceleration, skew(dw) + skew(w) * skew(w)};
 }
 
+Vec3 rigid_inertial_force(double mass, const Vec2& centre, const WingPose& pose) {
+  const AffineAcceleration f = rigid_acceleration_field(pose);
+  return -mass * (pose.T_ia * (f.a_origin + f.A * Vec3(centre.x(), centre.y(), 0.0)));
+}
+
 }  // namespace flapsim

@@ -23,4 +23,8 @@ struct AffineAcceleration {
 };
 AffineAcceleration rigid_acceleration_field(const WingPose& pose);
 
+// The rigid wing's inertial (d'Alembert) force, -m a_cm, in {i}: mass m (kg) with its centre at
+// `centre` in the plane of {a}.
+Vec3 rigid_inertial_force(double mass, const Vec2& centre, const WingPose& pose);
+
 }  // namespace flapsim

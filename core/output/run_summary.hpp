@@ -2,6 +2,10 @@
 // last cycle (docs/outputs.md lists the fields).
 #pragma once
 
+#include <optional>
+
+#include "core/output/wing_beat.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,6 +32,7 @@ struct RunSummary {
   std::vector<std::string> warnings;
   std::vector<std::string> outputs;  // the files written into the output directory
   std::vector<ForceRow> rows;  // the steps done
+  std::optional<WingBeatSummary> wing_beat;  // root-angle motions: the last wing beat (core/output/wing_beat.hpp)
 };
 
 // Rows [first, rows) the statistics cover: the last round(period / dt) rows (all if fewer), or only the

@@ -1,0 +1,24 @@
+#include "core/coupling/coupling_options.hpp"
+
+namespace flapsim {
+
+CouplingOptions parse_coupling_section(const TomlSection& s) {
+  CouplingOptions o;
+  o.condition = s.choice_or("wing", {{"forced", WingCondition::Forced}, {"free", WingCondition::Free}}, o.condition);
+  o.spline.kind = s.choice_or("spline", {{"finite", SplineKind::FiniteSurface}, {"infinite", SplineKind::InfinitePlate}},
+                              o.spline.kind);
+  o.spline.alpha = s.optional_positive("alpha", "a penalty constant").value_or(o.spline.alpha);
+  o.spline.grid = static_cast<int>(s.optional_at_least("spline_grid", 2).value_or(o.spline.grid));
+  o.tolerance = s.optional_positive("tolerance", "a relative force increment").value_or(o.tolerance);
+  o.max_iterations = static_cast<int>(s.optional_at_least("max_iterations", 1).value_or(o.max_iterations));
+  if (const auto r = s.optional_positive("relaxation", "a factor in (0, 1]")) {
+    if (*r > 1) s.fail("relaxation", "expected a factor in (0, 1], got " + format_number(*r));
+    o.relaxation = *r;
+  }
+  o.stop_on_nonconvergence = s.choice_or("on_nonconvergence", {{"continue", false}, {"stop", true}}, false);
+  o.deflection_rate = s.boolean_or("deflection_rate", o.deflection_rate);
+  s.reject_unknown_keys();
+  return o;
+}
+
+}  // namespace flapsim

@@ -1,0 +1,34 @@
+// How the aerodynamics and the structure are coupled: the `[coupling]` section of a case.
+#pragma once
+
+#include "core/case/toml_section.hpp"
+#include "core/coupling/surface_spline.hpp"
+
+namespace flapsim {
+
+// Smith (1996): a forced wing follows the prescribed root angles and twist; a free wing is driven at the
+// root only and deflects under its inertial and aerodynamic loads (the twist comes from the structure).
+enum class WingCondition { Forced, Free };
+
+struct CouplingOptions {
+  WingCondition condition = WingCondition::Forced;
+  SplineOptions spline;
+  double tolerance = 0.01;  // on |F_k - F_(k-1)| / |F_k|, the wing's aerodynamic force between iterations
+  int max_iterations = 30;
+  // q <- q + w (K^-1 load - q): w starts at `relaxation`, in (0, 1], and then follows Aitken's dynamic
+  // relaxation (Irons & Tuck 1969; Kuttler & Wall 2008), which keeps the iteration stable when the
+  // aerodynamic loads depend strongly on the deflection (a light or soft wing).
+  double relaxation = 0.5;
+  bool stop_on_nonconvergence = false;  // false: continue, the step counted in the summary's warnings
+  // Whether the lattice's boundary condition sees the deflection rate (q - q_prev) / dt. Smith's Eqs. (10)-(11)
+  // take the deformation rates as zero, and a quasi-static structure (no inertia of its own) given its
+  // rate jumps at an impulsive start and stiffens the iteration as 1 / dt: off by default.
+  bool deflection_rate = false;
+};
+
+// Reads `[coupling]`: wing ("forced" | "free"), spline ("finite" | "infinite"), alpha (> 0), spline_grid
+// (>= 2), tolerance (> 0), max_iterations (>= 1), relaxation (0 < r <= 1), on_nonconvergence ("continue" |
+// "stop"), deflection_rate (bool). Errors name the file, line and key.
+CouplingOptions parse_coupling_section(const TomlSection& section);
+
+}  // namespace flapsim
