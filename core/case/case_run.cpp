@@ -74,13 +74,15 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   summary.rows.reserve(spec_.time.steps);
   if (coupler_ && spec_.motion.angles.twist)
     summary.warnings.push_back("[coupling] wing = \"free\": the prescribed twist is not applied (the structure twists the wing)");
+  const bool flapping = spec_.motion.kind == MotionKind::RootAngles;
+  if (spec_.structure && !flapping)
+    summary.warnings.push_back("[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
   if (spec_.motion.periodic() && spec_.time.steps * spec_.time.dt < summary.period)
     summary.warnings.push_back("the run is shorter than one cycle: the statistics cover every step");
 
   const auto start = std::chrono::steady_clock::now();
   ForcesCsvWriter forces(out.file("forces.csv"));
   summary.outputs.push_back("forces.csv");
-  const bool flapping = spec_.motion.kind == MotionKind::RootAngles;
   std::optional<WingBeatCsvWriter> beat_csv;
   if (flapping) {
     beat_csv.emplace(out.file("wing_beat.csv"));
@@ -108,7 +110,12 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
         beat.iterations = 1;
       }
       solver_->commit(&snapshot);
-      if (coupler_) coupler_->accept();
+      if (coupler_) {
+        // The right wing and its mirror image deflect alike.
+        const std::vector<double> w = coupler_->wing().corner_deflection(coupler_->deflection());
+        for (WingSnapshot& wing : snapshot.wings) wing.deflection = w;
+        coupler_->accept();
+      }
       ForceRow row{snapshot.step, snapshot.time, snapshot.totals};
       if (k == options.fault_step) row.loads.force_i.x() = std::numeric_limits<double>::quiet_NaN();
       if (!row.finite())

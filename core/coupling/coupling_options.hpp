@@ -10,6 +10,13 @@ namespace flapsim {
 // root only and deflects under its inertial and aerodynamic loads (the twist comes from the structure).
 enum class WingCondition { Forced, Free };
 
+// How a free wing's structure responds to its loads: Smith's quasi-static q = K^-1 f (Eq. 10 with the
+// inertia and damping of the deflection dropped), or M q'' + D q' + K q = f stepped by Newmark's rule
+// (core/structure/newmark.hpp). The quasi-static wing has no inertia of its own to resist the air's
+// unsteady (dGamma/dt) loads, which grow as 1 / dt: its iteration oscillates from step to step and
+// diverges as dt shrinks (docs/moth.md); the dynamic wing does not.
+enum class StructuralResponse { QuasiStatic, Dynamic };
+
 struct CouplingOptions {
   WingCondition condition = WingCondition::Forced;
   SplineOptions spline;
@@ -24,11 +31,13 @@ struct CouplingOptions {
   // take the deformation rates as zero, and a quasi-static structure (no inertia of its own) given its
   // rate jumps at an impulsive start and stiffens the iteration as 1 / dt: off by default.
   bool deflection_rate = false;
+  StructuralResponse response = StructuralResponse::QuasiStatic;
+  double damping_ratio = 0.02;  // dynamic: of the first mode, by stiffness-proportional damping
 };
 
 // Reads `[coupling]`: wing ("forced" | "free"), spline ("finite" | "infinite"), alpha (> 0), spline_grid
 // (>= 2), tolerance (> 0), max_iterations (>= 1), relaxation (0 < r <= 1), on_nonconvergence ("continue" |
-// "stop"), deflection_rate (bool). Errors name the file, line and key.
+// "stop"), deflection_rate (bool), structure ("quasi_static" | "dynamic"), damping_ratio (>= 0). Errors name the file, line and key.
 CouplingOptions parse_coupling_section(const TomlSection& section);
 
 }  // namespace flapsim

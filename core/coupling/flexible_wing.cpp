@@ -41,6 +41,11 @@ Eigen::VectorXd FlexibleWing::node_deflection(const Eigen::VectorXd& q) const {
   return fe_.dofs.scatter(q).row(static_cast<int>(Dof::W)).transpose();
 }
 
+std::vector<double> FlexibleWing::corner_deflection(const Eigen::VectorXd& q) const {
+  const Eigen::VectorXd w = to_corners_ * node_deflection(q);
+  return {w.data(), w.data() + w.size()};
+}
+
 void FlexibleWing::shape(const Eigen::VectorXd& q, const Eigen::VectorXd& q_rate, WingShape& out) const {
   const Eigen::VectorXd w = to_corners_ * node_deflection(q);
   const Eigen::VectorXd w_rate = to_corners_ * node_deflection(q_rate);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/structure/modal_analysis.hpp"
 
 namespace flapsim {
 
@@ -19,6 +20,11 @@ FreeWingCoupler::FreeWingCoupler(const AeroSolver& solver, FeModel model, const 
   if (options.max_iterations < 1) throw InputError("[coupling] max_iterations: expected at least 1");
   if (!(options.relaxation > 0 && options.relaxation <= 1))
     throw InputError("[coupling] relaxation: expected a number in (0, 1]");
+  if (options.response == StructuralResponse::Dynamic) {
+    const double f1 = modal_analysis(wing_.model(), {.modes = 1}).front().frequency_hz;
+    dynamics_.emplace(wing_.model(), dt_, stiffness_damping_for(options.damping_ratio, f1));
+    state_ = dynamics_->rest();
+  }
   shapes_.resize(solver.wing_count());
   for (int w = 0; w < solver.wing_count(); ++w) solver.motion_shape(w, solver.time(), shapes_[w]);
 }
@@ -48,7 +54,8 @@ CouplingStepReport FreeWingCoupler::iterate(AeroSolver& solver) {
     if (k == options_.max_iterations) break;
     previous_force = force;
     const Eigen::VectorXd load = wing_.aerodynamic_load(right) + wing_.inertial_load(right.pose, q_);
-    const Eigen::VectorXd residual = wing_.deflection(load) - q_;
+    const Eigen::VectorXd target = dynamics_ ? dynamics_->solve(load, state_) : wing_.deflection(load);
+    const Eigen::VectorXd residual = target - q_;
     if (previous_residual.size() > 0) {  // Aitken: omega_k = -omega_(k-1) r_(k-1).(r_k - r_(k-1)) / |r_k - r_(k-1)|^2
       const Eigen::VectorXd change = residual - previous_residual;
       const double denominator = change.squaredNorm();
@@ -65,7 +72,10 @@ CouplingStepReport FreeWingCoupler::iterate(AeroSolver& solver) {
   return report;
 }
 
-void FreeWingCoupler::accept() { q_prev_ = q_; }
+void FreeWingCoupler::accept() {
+  if (dynamics_) state_ = dynamics_->advance(state_, q_);
+  q_prev_ = q_;
+}
 
 std::string describe_nonconvergence(const CouplingStepReport& report, double time, const CouplingOptions& options) {
   std::ostringstream m;

@@ -5,15 +5,16 @@
 // the deformed trailing edge.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/aero/aero_solver.hpp"
 #include "core/coupling/coupling_options.hpp"
 #include "core/coupling/flexible_wing.hpp"
+#include "core/structure/newmark.hpp"
 
 namespace flapsim {
-
 
 // What one step's iteration did.
 struct CouplingStepReport {
@@ -33,7 +34,8 @@ class FreeWingCoupler {
   // Throws NumericalError when the iteration produces non-finite deflections or loads, or when it does
   // not converge and options.stop_on_nonconvergence is set (the step, residual history in the message).
   CouplingStepReport iterate(AeroSolver& solver);
-  // Call after the solver has committed the step: the converged deflection becomes the previous one.
+  // Call after the solver has committed the step: the converged deflection becomes the previous one (and
+  // a dynamic structure advances its rate and acceleration).
   void accept();
 
   const FlexibleWing& wing() const { return wing_; }
@@ -47,6 +49,8 @@ class FreeWingCoupler {
   Eigen::VectorXd q_prev_;  // converged deflection of the last committed step
   Eigen::VectorXd zero_rate_;
   std::vector<WingShape> shapes_;
+  std::optional<NewmarkStepper> dynamics_;  // a dynamic structure
+  NewmarkState state_;                      // its state at the last committed step
 };
 
 // "step 12 (t = 0.011 s): ..., residuals 0.2, 0.08, ..." for messages and warnings.

@@ -64,6 +64,7 @@ SnapshotFrame aero_frame(const AeroSnapshot& s) {
     f.arrays.push_back(points(wing_key(k, "corners"), w.corners, nc + 1, ns + 1));
     f.arrays.push_back(scalars(wing_key(k, "circulation"), w.circulation, nc, ns));
     f.arrays.push_back(scalars(wing_key(k, "delta_cp"), w.delta_cp, nc, ns));
+    if (!w.deflection.empty()) f.arrays.push_back(scalars(wing_key(k, "deflection"), w.deflection, nc + 1, ns + 1));
     f.arrays.push_back(points(wing_key(k, "wake_nodes"), w.wake_nodes, nw + 1, ns + 1));
     f.arrays.push_back(scalars(wing_key(k, "wake_circulation"), w.wake_circulation, nw, ns));
     f.arrays.push_back(exact(wing_key(k, "force"), xyz(w.loads.force_i)));
@@ -96,6 +97,7 @@ AeroSnapshot aero_snapshot(const SnapshotFrame& f, const nlohmann::json& metadat
     w.corners = to_points(values(f, wing_key(k, "corners"), 3 * nodes));
     w.circulation = values(f, wing_key(k, "circulation"), panels);
     w.delta_cp = values(f, wing_key(k, "delta_cp"), panels);
+    if (f.find(wing_key(k, "deflection"))) w.deflection = values(f, wing_key(k, "deflection"), nodes);
     const SnapshotArray* wake = f.find(wing_key(k, "wake_circulation"));
     w.wake_rows = wake && !wake->dims.empty() ? static_cast<int>(wake->dims[0]) : 0;
     w.wake_nodes = to_points(values(f, wing_key(k, "wake_nodes"), 3 * (w.wake_rows + 1) * (w.n_span + 1)));

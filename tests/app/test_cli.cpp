@@ -265,7 +265,7 @@ TEST_F(Cli, StepsOptionOverridesTheCaseAndQuietPrintsNothing) {
   EXPECT_EQ(j["warnings"]["count"], 1);  // shorter than a cycle
 }
 
-TEST_F(Cli, StructureSectionIsCheckedAndRunSaysTheWingStaysRigid) {
+TEST_F(Cli, StructureSectionIsCheckedAndAHeaveRunSaysItIgnoresIt) {
   const fs::path case_file = write("tiny.toml", kTiny + "[structure]\nmodel = \"moth\"\nmodes = 3\n");
   const Result check = flapsim("check '" + case_file.string() + "'");
   ASSERT_EQ(check.status, 0) << check.err;
@@ -274,7 +274,7 @@ TEST_F(Cli, StructureSectionIsCheckedAndRunSaysTheWingStaysRigid) {
   ASSERT_EQ(flapsim("run '" + case_file.string() + "' -q --steps 8 -o '" + out.string() + "'").status, 0);
   const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
   ASSERT_EQ(j["warnings"]["count"], 1);
-  EXPECT_EQ(j["warnings"]["messages"][0], "[structure] is not used by run: the wing stays rigid (the coupling is issue 5)");
+  EXPECT_EQ(j["warnings"]["messages"][0], "[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
 }
 
 TEST_F(Cli, NumericalFailureExitsThreeAndKeepsTheStepsBeforeIt) {

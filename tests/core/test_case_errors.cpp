@@ -147,9 +147,36 @@ TEST(CaseErrors, StructureSectionIsReadByItsOwnParser) {
             "/cases/bad.toml:20: [structure] skin: expected one of 'membrane', 'plate', got \"paper\"");
 }
 
-TEST(CaseErrors, ReservedSectionsOfLaterIssues) {
+TEST(CaseErrors, CouplingNeedsAStructure) {
   EXPECT_EQ(error_of(kGood + "[coupling]\ntolerance = 0.01\n"),
-            "/cases/bad.toml:19: coupling: this version of flapsim does not read this section yet");
+            "/cases/bad.toml:19: coupling: needs a [structure] section: the wing's finite-element model");
+}
+
+// kGood with a structure and the given [coupling] keys.
+std::string coupled(const std::string& keys) { return kGood + "[structure]\nmodel = \"moth\"\n[coupling]\n" + keys + "\n"; }
+
+TEST(CaseErrors, CouplingKeys) {
+  EXPECT_EQ(error_of(coupled("wing = \"floppy\"")),
+            "/cases/bad.toml:22: [coupling] wing: expected one of 'forced', 'free', got \"floppy\"");
+  EXPECT_EQ(error_of(coupled("spline = \"cubic\"")),
+            "/cases/bad.toml:22: [coupling] spline: expected one of 'finite', 'infinite', got \"cubic\"");
+  EXPECT_EQ(error_of(coupled("relaxation = 1.5")),
+            "/cases/bad.toml:22: [coupling] relaxation: expected a factor in (0, 1], got 1.5");
+  EXPECT_EQ(error_of(coupled("max_iterations = 0")),
+            "/cases/bad.toml:22: [coupling] max_iterations: expected an integer >= 1, got 0");
+  EXPECT_EQ(error_of(coupled("tolerance = -0.01")),
+            "/cases/bad.toml:22: [coupling] tolerance: expected a positive number (a relative force increment), got -0.01");
+  EXPECT_EQ(error_of(coupled("on_nonconvergence = \"retry\"")),
+            "/cases/bad.toml:22: [coupling] on_nonconvergence: expected one of 'continue', 'stop', got \"retry\"");
+  EXPECT_EQ(error_of(coupled("structure = \"elastic\"")),
+            "/cases/bad.toml:22: [coupling] structure: expected one of 'quasi_static', 'dynamic', got \"elastic\"");
+  EXPECT_EQ(error_of(coupled("damping_ratio = 1.2")),
+            "/cases/bad.toml:22: [coupling] damping_ratio: expected a ratio in [0, 1), got 1.2");
+}
+
+TEST(CaseErrors, FreeWingNeedsARootDrive) {
+  EXPECT_EQ(error_of(coupled("wing = \"free\"")),
+            "/cases/bad.toml:22: [coupling] wing: a free wing is driven at the root: [motion] kind must be \"root_angles\"");
 }
 
 // Root angles from files.
