@@ -75,9 +75,19 @@ int check(const std::string& case_file) {
   if (spec.motion.periodic()) std::printf(" (%s cycles)", g(t_last / spec.motion.period()).c_str());
   std::printf("\n");
   if (const auto& st = spec.structure)
-    std::printf("structure %s, %s dofs, %s skin, %d modes (for `flapsim modes`; `run` keeps the wing rigid)\n",
-                st->model_or_moth().string().c_str(), st->dofs == DofSet::Paper ? "paper" : "full",
-                st->skin == SkinModel::Membrane ? "membrane" : "plate", st->modes);
+    std::printf("structure %s, %s dofs, %s skin, %d modes\n", st->model_or_moth().string().c_str(),
+                st->dofs == DofSet::Paper ? "paper" : "full", st->skin == SkinModel::Membrane ? "membrane" : "plate",
+                st->modes);
+  if (spec.structure) {
+    const CouplingOptions& c = spec.coupling;
+    if (c.condition == WingCondition::Forced)
+      std::printf("coupling  forced wing (the root angles and twist prescribed; the structure gives the inertial force)\n");
+    else
+      std::printf("coupling  free wing, %s structure, %s spline, tolerance %s, at most %d iterations, %s\n",
+                  c.response == StructuralResponse::Dynamic ? "dynamic" : "quasi-static",
+                  c.spline.kind == SplineKind::FiniteSurface ? "finite surface" : "infinite plate", g(c.tolerance).c_str(),
+                  c.max_iterations, c.stop_on_nonconvergence ? "stop if a step does not converge" : "continue past a step that does not converge");
+  }
   return kExitOk;
 }
 
