@@ -137,6 +137,9 @@ class EglContext final : public GlContext {
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_egl_context() { return std::make_unique<EglContext>(); }
+std::unique_ptr<GlContext> create_egl_context() {
+  const MesaAllocationsUncounted uncounted;
+  return std::make_unique<EglContext>();
+}
 
 }  // namespace flapsim::render

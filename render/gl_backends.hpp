@@ -20,6 +20,17 @@ void* open_library(const char* backend, std::initializer_list<const char*> names
 // The address of `symbol` in `library`; throws GlUnavailable "<backend>: <library> has no <symbol>".
 void* library_symbol(const char* backend, void* library, const char* symbol);
 
+// Mesa keeps a few hundred bytes per context that it never frees. While one of these lives (around a
+// context's creation), LeakSanitizer does not count allocations as leaks, so sanitizer builds report the
+// program's own leaks only; elsewhere it does nothing.
+class MesaAllocationsUncounted {
+ public:
+  MesaAllocationsUncounted();
+  ~MesaAllocationsUncounted();
+  MesaAllocationsUncounted(const MesaAllocationsUncounted&) = delete;
+  MesaAllocationsUncounted& operator=(const MesaAllocationsUncounted&) = delete;
+};
+
 template <class Function>
 Function library_function(const char* backend, void* library, const char* symbol) {
   return reinterpret_cast<Function>(library_symbol(backend, library, symbol));

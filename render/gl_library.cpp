@@ -1,7 +1,12 @@
-// dlopen and dlsym for the context backends, with failures as GlUnavailable messages.
+// dlopen and dlsym for the context backends, with failures as GlUnavailable messages; Mesa's own
+// allocations kept out of leak reports.
 #include <dlfcn.h>
 
 #include <string>
+
+#ifdef __SANITIZE_ADDRESS__
+#include <sanitizer/lsan_interface.h>
+#endif
 
 #include "render/gl_backends.hpp"
 
@@ -20,5 +25,13 @@ void* library_symbol(const char* backend, void* library, const char* symbol) {
   if (void* address = dlsym(library, symbol)) return address;
   throw GlUnavailable(std::string(backend) + ": the library has no " + symbol);
 }
+
+#ifdef __SANITIZE_ADDRESS__
+MesaAllocationsUncounted::MesaAllocationsUncounted() { __lsan_disable(); }
+MesaAllocationsUncounted::~MesaAllocationsUncounted() { __lsan_enable(); }
+#else
+MesaAllocationsUncounted::MesaAllocationsUncounted() = default;
+MesaAllocationsUncounted::~MesaAllocationsUncounted() = default;
+#endif
 
 }  // namespace flapsim::render

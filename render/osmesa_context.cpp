@@ -49,10 +49,9 @@ class OsMesaContext final : public GlContext {
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_osmesa_context() { return std::make_unique<OsMesaContext>(); }
+std::unique_ptr<GlContext> create_osmesa_context() {
+  const MesaAllocationsUncounted uncounted;
+  return std::make_unique<OsMesaContext>();
+}
 
 }  // namespace flapsim::render
-
-// Mesa's OSMesa keeps about 500 bytes per context that it never frees; in sanitizer builds (Asan) LeakSanitizer
-// would report them for every program that draws. Suppress leaks allocated inside Mesa, nothing else.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
