@@ -34,7 +34,8 @@ void BM_RenderMeshFigure(benchmark::State& state) {
   state.SetLabel(renderer.context().renderer());
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(scene));
 }
-BENCHMARK(BM_RenderMeshFigure)->Args({640, 360})->Args({1280, 720})->Unit(benchmark::kMillisecond);
+// Wall-clock time: llvmpipe rasterises on its own threads.
+BENCHMARK(BM_RenderMeshFigure)->Args({640, 360})->Args({1280, 720})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
