@@ -121,7 +121,7 @@ TEST_F(Cli, CheckAcceptsEveryShippedCase) {
     EXPECT_NE(r.out.find("planform  "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("time      dt "), std::string::npos) << r.out;
   }
-  EXPECT_GE(cases, 6);  // peer_flap, fixed_rectangle, heave, pitch, flap_table, moth_forced
+  EXPECT_GE(cases, 9);  // peer_flap, fixed_rectangle, heave, pitch, flap_table, moth_forced, manduca_{forced,free,nowake}
 }
 
 TEST_F(Cli, CheckPrintsWhatThePeerCaseDescribes) {
@@ -275,6 +275,57 @@ TEST_F(Cli, StructureSectionIsCheckedAndAHeaveRunSaysItIgnoresIt) {
   const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
   ASSERT_EQ(j["warnings"]["count"], 1);
   EXPECT_EQ(j["warnings"]["messages"][0], "[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
+}
+
+// A free moth pair, coarse and short, with the given [coupling] keys.
+std::string free_wing(const std::string& coupling_keys) {
+  return "name = \"free\"\n[flow]\nspeed = 3.36\n[wing]\nplanform = \"moth\"\nsymmetric = true\n[lattice]\n"
+         "chordwise = 2\nspanwise = 4\n[motion]\nkind = \"root_angles\"\nfile = \"asset:kinematics/manduca_22hz.toml\"\n"
+         "[time]\nsteps_per_cycle = 10\ncycles = 0.5\n[structure]\nmodel = \"moth\"\n[coupling]\nwing = \"free\"\n" +
+         coupling_keys + "\n";
+}
+
+TEST_F(Cli, FreeWingStepThatDoesNotConvergeContinuesWithAWarning) {
+  const fs::path case_file = write("free.toml", free_wing("max_iterations = 2\ntolerance = 1e-12")), out = dir() / "free";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
+  EXPECT_EQ(j["wing_beat"]["coupling"]["nonconverged_steps"], 6);  // every one of the 6 steps
+  bool warned = false;
+  for (const auto& m : j["warnings"]["messages"])
+    warned = warned || m.get<std::string>().rfind("6 steps did not converge; the first: step 0 ", 0) == 0;
+  EXPECT_TRUE(warned) << j["warnings"];
+  const auto rows = lines_of(read_all(out / "wing_beat.csv"));
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[1].substr(rows[1].size() - 4), ",2,0");  // iterations 2, not converged
+}
+
+TEST_F(Cli, FreeWingStepThatDoesNotConvergeCanStopTheRun) {
+  const fs::path case_file = write("free.toml", free_wing("max_iterations = 2\ntolerance = 1e-12\non_nonconvergence = \"stop\"")),
+                 out = dir() / "free";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 3);
+  const auto err = lines_of(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_NE(err[0].find("step 0 (t = 0 s): the free-wing iteration did not converge in 2 iterations (tolerance 1e-12); "
+                        "force increments "), std::string::npos) << err[0];
+  const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
+  EXPECT_EQ(j["status"], "numerical_error");
+  EXPECT_EQ(j["steps_completed"], 0);
+  EXPECT_EQ(lines_of(read_all(out / "forces.csv")).size(), 1u);  // the header: nothing half-computed
+}
+
+TEST_F(Cli, StructureThatDoesNotCoverThePlanformIsABadCase) {
+  std::string text = free_wing("");
+  text.replace(text.find("planform = \"moth\""), 17, "span = 0.3\nchord = 0.05");
+  const fs::path case_file = write("cover.toml", text), out = dir() / "cover";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  const auto err = lines_of(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_NE(err[0].find("cover.toml: [coupling] spline: aerodynamic point"), std::string::npos) << err[0];
+  EXPECT_NE(err[0].find("the structural model does not cover the aerodynamic planform"), std::string::npos) << err[0];
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(Cli, NumericalFailureExitsThreeAndKeepsTheStepsBeforeIt) {
