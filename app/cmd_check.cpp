@@ -70,6 +70,11 @@ int check(const std::string& case_file) {
               g(spec.flow.beta * kDegPerRad).c_str());
   std::printf("motion    %s\n", motion_text(spec.motion).c_str());
   std::printf("wake      %s\n", wake_name(spec.wake.model));
+  if (spec.wake.model != WakeModel::none) {
+    const AeroConfig& c = run.solver().config();
+    std::printf("cores     %s mm bound rings and shed row, %s mm older wake\n", g(1e3 * c.core_radius).c_str(),
+                g(1e3 * c.wake_core_radius).c_str());
+  }
   const double t_last = t.dt * (t.steps - 1);  // step 0 solves at t = 0
   std::printf("time      dt %s s, %d steps, the last at t = %s s", g(t.dt).c_str(), t.steps, g(t_last).c_str());
   if (spec.motion.periodic()) std::printf(" (%s cycles)", g(t_last / spec.motion.period()).c_str());

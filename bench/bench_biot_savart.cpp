@@ -36,7 +36,7 @@ struct Sheet {
     stream.assign(padded, 0.0);
     sheet_segment_strengths(gamma, r, c, span, stream);
   }
-  SheetView view() const { return {rows, cols, x.data(), y.data(), z.data(), span.data(), stream.data()}; }
+  SheetView view() const { return {rows, cols, x.data(), y.data(), z.data(), span.data(), stream.data(), 3e-4}; }
 };
 
 void BM_SheetOnItself(benchmark::State& state) {
@@ -45,7 +45,7 @@ void BM_SheetOnItself(benchmark::State& state) {
   const Sheet sheet(rows, 12);
   const SheetView view = sheet.view();
   std::vector<Vec3> u(sheet.targets.size());
-  BiotSavart bs(3e-4);
+  BiotSavart bs;
   bs.reserve(view.nodes(), view.cols);
   for (auto _ : state) {
     std::fill(u.begin(), u.end(), Vec3::Zero());

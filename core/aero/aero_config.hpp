@@ -46,8 +46,10 @@ struct AeroConfig {
   WakeModel wake = WakeModel::free;
   double shed_fraction = 0.25;  // newest shed vortex at shed_fraction * U_ref * dt behind the trailing edge,
                                 // along the last panel's chord (Katz & Plotkin 13.12: 0.2-0.3)
-  double core_radius = 0;       // Rankine cut-off radius of every vortex segment, m; 0: the smallest
-                                // default_core_radius() of the wings
+  double core_radius = 0;       // Rankine cut-off radius of the bound rings and the shed row, m; 0: the
+                                // smallest default_core_radius() of the wings
+  double wake_core_radius = 0;  // of the older wake rows, m; 0: the smallest default_wake_core_radius() of
+                                // the wings, never below core_radius
   double reference_speed = 0;   // U_ref for Delta Cp, coefficients and the shedding distance; 0: |V_inf|
   double reference_area = 0;    // S for coefficients, m^2; 0: planform area of all wings and images
   double blowup_speed_ratio = 100;  // induced speed above this times U_ref at a wake node: NumericalError
@@ -58,5 +60,9 @@ struct AeroConfig {
 // The default core radius for a lattice: a quarter of its shortest panel mid-line (chordwise or spanwise),
 // so every control point lies outside every core of its own undeformed lattice (docs/aero.md).
 double default_core_radius(const Lattice& wing);
+// The default for the wake: a quarter of the median panel's shorter mid-line. On lattices whose panels
+// shrink towards a pointed tip (the moth) the smallest panel is much smaller than the typical one, and a
+// wake vortex passing a control point needs a core of the typical panel's size (docs/aero.md).
+double default_wake_core_radius(const Lattice& wing);
 
 }  // namespace flapsim

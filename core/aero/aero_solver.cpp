@@ -35,17 +35,32 @@ Vec3 Freestream::velocity() const {
   return speed * Vec3(std::cos(alpha) * std::cos(beta), -std::sin(beta), std::sin(alpha) * std::cos(beta));
 }
 
-double default_core_radius(const Lattice& l) {
-  double shortest = std::numeric_limits<double>::infinity();
+namespace {
+// The shorter of each panel's two mid-lines (chordwise, spanwise), (n_chord x n_span).
+std::vector<double> shorter_midlines(const Lattice& l) {
+  std::vector<double> out;
+  out.reserve(l.panels());
   for (int i = 0; i < l.n_chord; ++i)
     for (int j = 0; j < l.n_span; ++j) {
       const Vec3 chordwise = l.corners[l.node(i + 1, j)] + l.corners[l.node(i + 1, j + 1)] - l.corners[l.node(i, j)] -
                              l.corners[l.node(i, j + 1)];
       const Vec3 spanwise = l.corners[l.node(i, j + 1)] + l.corners[l.node(i + 1, j + 1)] - l.corners[l.node(i, j)] -
                             l.corners[l.node(i + 1, j)];
-      shortest = std::min({shortest, 0.5 * chordwise.norm(), 0.5 * spanwise.norm()});
+      out.push_back(0.5 * std::min(chordwise.norm(), spanwise.norm()));
     }
-  return 0.25 * shortest;
+  return out;
+}
+}  // namespace
+
+double default_core_radius(const Lattice& l) {
+  const std::vector<double> m = shorter_midlines(l);
+  return 0.25 * *std::min_element(m.begin(), m.end());
+}
+
+double default_wake_core_radius(const Lattice& l) {
+  std::vector<double> m = shorter_midlines(l);
+  std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
+  return 0.25 * m[m.size() / 2];
 }
 
 namespace {
@@ -64,18 +79,25 @@ AeroConfig with_defaults(AeroConfig c) {
     c.core_radius = std::numeric_limits<double>::infinity();
     for (const AeroWing& w : c.wings) c.core_radius = std::min(c.core_radius, default_core_radius(w.lattice));
   }
+  if (c.wake_core_radius == 0) {
+    c.wake_core_radius = std::numeric_limits<double>::infinity();
+    for (const AeroWing& w : c.wings) c.wake_core_radius = std::min(c.wake_core_radius, default_wake_core_radius(w.lattice));
+    c.wake_core_radius = std::max(c.wake_core_radius, c.core_radius);
+  }
   return c;
 }
 }  // namespace
 
 AeroSolver::AeroSolver(AeroConfig config)
-    : config_(with_defaults(std::move(config))), biot_savart_(config_.core_radius) {
+    : config_(with_defaults(std::move(config))) {
   const AeroConfig& c = config_;
   if (!(c.dt > 0)) throw InputError("[aero] dt", 0, "expected a positive time step");
   if (c.steps < 1) throw InputError("[aero] steps", 0, "expected at least one step");
   if (!(c.density > 0)) throw InputError("[aero] density", 0, "expected a positive air density");
   if (!(c.core_radius > 0 && std::isfinite(c.core_radius)))
     throw InputError("[aero] core_radius", 0, "expected a positive vortex core radius (0: the default)");
+  if (!(c.wake_core_radius > 0 && std::isfinite(c.wake_core_radius)))
+    throw InputError("[aero] wake_core_radius", 0, "expected a positive vortex core radius (0: the default)");
   if (!(c.shed_fraction > 0 && c.shed_fraction <= 1))
     throw InputError("[aero] shed_fraction", 0, "expected a fraction in (0, 1]");
   v_inf_ = c.freestream.velocity();
@@ -103,8 +125,8 @@ AeroSolver::AeroSolver(AeroConfig config)
     s.n_span = l.n_span;
     s.capacity_rows = l.n_chord + (c.wake == WakeModel::none ? 0 : c.steps);
     const int nodes = (s.capacity_rows + 1) * (l.n_span + 1), padded = nodes + kernel_padding(l.n_span);
-    for (auto* v : {&s.x, &s.y, &s.z, &s.span_full, &s.stream_full, &s.span_wake, &s.stream_wake, &s.span_bound,
-                    &s.stream_bound})
+    for (auto* v : {&s.x, &s.y, &s.z, &s.span_bound, &s.stream_bound, &s.span_near, &s.stream_near, &s.span_shed,
+                    &s.stream_shed, &s.span_far, &s.stream_far})
       v->assign(padded, 0.0);
     s.gamma.assign(s.capacity_rows * l.n_span, 0.0);
     max_nodes = std::max(max_nodes, nodes);
@@ -135,7 +157,7 @@ AeroSolver::AeroSolver(AeroConfig config)
   const int max_targets = std::max({unknowns_, wake_nodes, c.vortex_force ? bound_segments : 0});
   targets_.reserve(max_targets);
   velocities_.reserve(max_targets);
-  views_.reserve(n_wings);
+  views_.reserve(2 * n_wings);  // up to two views a wing
   history_.reserve(c.steps);
   biot_savart_.reserve(max_nodes, max_cols);
   segment_scratch_.assign(omp_get_max_threads(), std::vector<double>(max_bound_segments));
@@ -231,21 +253,34 @@ bool AeroSolver::same_relative_geometry() const {
 }
 
 SheetView AeroSolver::view(int w, int first_row, int rows, const std::vector<double>& span,
-                           const std::vector<double>& stream) const {
+                           const std::vector<double>& stream, double core_radius) const {
   const Sheet& s = sheets_[w];
   const int offset = first_row * (s.n_span + 1);
-  return {rows, s.n_span, s.x.data() + offset, s.y.data() + offset, s.z.data() + offset, span.data(), stream.data()};
+  return {rows,        s.n_span,      s.x.data() + offset, s.y.data() + offset, s.z.data() + offset,
+          span.data(), stream.data(), core_radius};
 }
 
 void AeroSolver::update_strengths(int w) {
   Sheet& s = sheets_[w];
   const std::span<const double> g(s.gamma);
-  const int bound = s.n_chord * s.n_span;
-  sheet_segment_strengths(g.first(bound + s.wake_rows * s.n_span), s.n_chord + s.wake_rows, s.n_span, s.span_full,
-                          s.stream_full);
-  sheet_segment_strengths(g.subspan(bound, s.wake_rows * s.n_span), s.wake_rows, s.n_span, s.span_wake,
-                          s.stream_wake);
-  sheet_segment_strengths(g.first(bound), s.n_chord, s.n_span, s.span_bound, s.stream_bound);
+  const int bound = s.n_chord * s.n_span, ns = s.n_span, shed = std::min(s.wake_rows, 1);
+  sheet_segment_strengths(g.first(bound), s.n_chord, ns, s.span_bound, s.stream_bound);
+  sheet_segment_strengths(g.first(bound + shed * ns), s.n_chord + shed, ns, s.span_near, s.stream_near);
+  sheet_segment_strengths(g.subspan(bound, shed * ns), shed, ns, s.span_shed, s.stream_shed);
+  const int far = std::max(s.wake_rows - 1, 0);
+  sheet_segment_strengths(g.subspan(bound + shed * ns, far * ns), far, ns, s.span_far, s.stream_far);
+}
+
+void AeroSolver::add_far_wake_view(int w) {
+  const Sheet& s = sheets_[w];
+  if (s.wake_rows > 1)
+    views_.push_back(view(w, s.n_chord + 1, s.wake_rows - 1, s.span_far, s.stream_far, config_.wake_core_radius));
+}
+
+void AeroSolver::add_sheet_views(int w) {
+  const Sheet& s = sheets_[w];
+  views_.push_back(view(w, 0, s.n_chord + std::min(s.wake_rows, 1), s.span_near, s.stream_near, config_.core_radius));
+  add_far_wake_view(w);
 }
 
 // Influence matrix: normal velocity at every control point induced by every bound ring of unit strength
@@ -334,7 +369,8 @@ const AeroSolution& AeroSolver::solve(std::span<const WingShape> shapes) {
   for (int w = 0; w < n_wings; ++w) {
     update_strengths(w);
     const Sheet& s = sheets_[w];
-    if (s.wake_rows > 0) views_.push_back(view(w, s.n_chord, s.wake_rows, s.span_wake, s.stream_wake));
+    if (s.wake_rows > 0) views_.push_back(view(w, s.n_chord, 1, s.span_shed, s.stream_shed, config_.core_radius));
+    add_far_wake_view(w);
   }
   if (!views_.empty())
     biot_savart_.add(views_, targets_, config_.symmetric ? Images::both : Images::none, velocities_);
@@ -393,12 +429,12 @@ void AeroSolver::compute_loads() {
     const std::span<Vec3> out(ws.induced_velocity);
     views_.clear();
     for (int v = 0; v < n_wings; ++v)
-      if (v != w) views_.push_back(view(v, 0, sheets_[v].n_chord, sheets_[v].span_bound, sheets_[v].stream_bound));
+      if (v != w) views_.push_back(view(v, 0, sheets_[v].n_chord, sheets_[v].span_bound, sheets_[v].stream_bound, c.core_radius));
     if (!views_.empty()) biot_savart_.add(views_, cps, Images::none, out);
     if (c.symmetric) {
       views_.clear();
       for (int v = 0; v < n_wings; ++v)
-        views_.push_back(view(v, 0, sheets_[v].n_chord, sheets_[v].span_bound, sheets_[v].stream_bound));
+        views_.push_back(view(v, 0, sheets_[v].n_chord, sheets_[v].span_bound, sheets_[v].stream_bound, c.core_radius));
       biot_savart_.add(views_, cps, Images::only, out);
     }
   }
@@ -502,7 +538,7 @@ void AeroSolver::add_vortex_force() {
   velocities_.assign(targets_.size(), Vec3::Zero());
   views_.clear();
   for (int w = 0; w < n_wings; ++w)
-    views_.push_back(view(w, 0, sheets_[w].n_chord + sheets_[w].wake_rows, sheets_[w].span_full, sheets_[w].stream_full));
+    add_sheet_views(w);
   biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
 
   std::size_t k = 0;
@@ -557,7 +593,7 @@ void AeroSolver::commit(AeroSnapshot* snapshot) {
       views_.clear();
       for (int w = 0; w < n_wings; ++w) {
         update_strengths(w);
-        views_.push_back(view(w, 0, sheets_[w].n_chord + sheets_[w].wake_rows, sheets_[w].span_full, sheets_[w].stream_full));
+        add_sheet_views(w);
       }
       biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
       const double limit = c.blowup_speed_ratio * u_ref_;

@@ -106,20 +106,24 @@ class AeroSolver {
     int capacity_rows = 0;  // ring rows the arrays hold: n_chord + steps (wake model none: n_chord)
     std::vector<double> x, y, z;  // nodes, (capacity_rows + 1) x (n_span + 1) + padding, in {i}
     std::vector<double> gamma;    // ring strengths, capacity_rows x n_span: bound rows, then wake rows
-    // Net segment strengths / (4 pi) of three views: everything, the wake alone, the bound rings alone.
-    std::vector<double> span_full, stream_full, span_wake, stream_wake, span_bound, stream_bound;
+    // Segment strengths / (4 pi) of the views the sums use: the bound rings alone; the bound rings and the
+    // shed row (wake row 0) together, with the bound core; the shed row alone; the older wake rows, with
+    // the wake core. Where two views share a line each carries its own rings' part.
+    std::vector<double> span_bound, stream_bound, span_near, stream_near, span_shed, stream_shed, span_far, stream_far;
   };
 
   void place_wing(int w, const WingShape& shape, double t);
-  void update_strengths(int w);  // the three views' segment strengths from the sheet's ring strengths
+  void update_strengths(int w);  // the views' segment strengths from the sheet's ring strengths
+  void add_far_wake_view(int w);  // to views_: the older wake rows (if any)
+  void add_sheet_views(int w);    // to views_: the whole sheet, as the near and the far views
   bool same_relative_geometry() const;
   void build_influence_matrix();
   void compute_loads();
   double potential_jump_rate(int w, int i, int j) const;
   void add_vortex_force();
   void fill_snapshot(AeroSnapshot& out) const;
-  SheetView view(int w, int first_row, int rows, const std::vector<double>& span,
-                 const std::vector<double>& stream) const;
+  SheetView view(int w, int first_row, int rows, const std::vector<double>& span, const std::vector<double>& stream,
+                 double core_radius) const;
 
   AeroConfig config_;
   double u_ref_ = 0, s_ref_ = 0;

@@ -61,8 +61,8 @@ inline __attribute__((always_inline)) void add_segments(const double* __restrict
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void add_sheet(const SheetView& s, double px, double py, double pz, double core2, double* r, int stride,
-               double* u) {
+void add_sheet(const SheetView& s, double px, double py, double pz, double* r, int stride, double* u) {
+  const double core2 = s.core_radius * s.core_radius;
   double* rx = r;
   double* ry = r + stride;
   double* rz = r + 2 * stride;
@@ -109,8 +109,6 @@ void sheet_segment_strengths(std::span<const double> gamma, int rows, int cols, 
     for (int c = 0; c <= cols; ++c) stream[r * cols1 + c] = kInv4Pi * (g(r, c - 1) - g(r, c));
 }
 
-BiotSavart::BiotSavart(double core_radius) : core_radius_(core_radius) {}
-
 void BiotSavart::reserve(int max_nodes, int max_cols) {
   const int need = round_up(max_nodes + kernel_padding(max_cols));
   const int threads = omp_get_max_threads();
@@ -129,7 +127,6 @@ void BiotSavart::add(std::span<const SheetView> sheets, std::span<const Vec3> ta
     segments += s.segments();
   }
   reserve(max_nodes, max_cols);
-  const double core2 = core_radius_ * core_radius_;
   const bool direct = images != Images::only, mirrored = images != Images::none;
   const int n = static_cast<int>(targets.size());
   const int stride = scratch_nodes_;
@@ -145,12 +142,12 @@ void BiotSavart::add(std::span<const SheetView> sheets, std::span<const Vec3> ta
       const Vec3& p = targets[k];
       if (direct) {
         double u[3] = {0, 0, 0};
-        for (const SheetView& s : sheets) add_sheet(s, p.x(), p.y(), p.z(), core2, r, stride, u);
+        for (const SheetView& s : sheets) add_sheet(s, p.x(), p.y(), p.z(), r, stride, u);
         out[k] += Vec3(u[0], u[1], u[2]);
       }
       if (mirrored) {
         double u[3] = {0, 0, 0};
-        for (const SheetView& s : sheets) add_sheet(s, p.x(), -p.y(), p.z(), core2, r, stride, u);
+        for (const SheetView& s : sheets) add_sheet(s, p.x(), -p.y(), p.z(), r, stride, u);
         out[k] += Vec3(u[0], -u[1], u[2]);
       }
     }

@@ -31,6 +31,7 @@ struct SheetView {
   const double* z = nullptr;
   const double* span_strength = nullptr;    // (rows+1) x (cols+1) - 1 + padding, already divided by 4 pi
   const double* stream_strength = nullptr;  // rows x (cols+1) + padding, already divided by 4 pi
+  double core_radius = 0;                   // Rankine cut-off of the sheet's segments, m
 
   int nodes() const { return (rows + 1) * (cols + 1); }
   long long segments() const;  // distinct segments, row-end fillers excluded
@@ -56,8 +57,7 @@ enum class Images {
 // count, schedule and vector width.
 class BiotSavart {
  public:
-  explicit BiotSavart(double core_radius);
-  double core_radius() const { return core_radius_; }
+  BiotSavart() = default;
 
   // Sizes the per-thread scratch for sheets of up to `max_nodes` nodes and `max_cols` columns.
   // Call before the hot loop; add() grows it itself if needed (an allocation).
@@ -72,7 +72,6 @@ class BiotSavart {
   long long evaluations() const { return evaluations_; }
 
  private:
-  double core_radius_;
   int scratch_nodes_ = 0;
   std::vector<std::vector<double>> scratch_;  // per thread: r = P - node (x, y, z) and |r|, 4 x scratch_nodes_
   long long evaluations_ = 0;

@@ -25,7 +25,8 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   c.steps = spec.time.steps;
   c.wake = spec.wake.model;
   c.shed_fraction = spec.wake.shed_fraction;
-  c.core_radius = spec.wake.core_radius > 0 ? spec.wake.core_radius : default_core_radius(model.lattice);
+  c.core_radius = default_core_radius(model.lattice);
+  c.wake_core_radius = spec.wake.core_radius;  // 0: the solver's default
   c.reference_area = model.reference_area();
   return c;
 }

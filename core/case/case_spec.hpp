@@ -78,7 +78,8 @@ struct MotionSpec {
 // [wake]
 struct WakeSpec {
   WakeModel model = WakeModel::free;  // core/aero/aero_config.hpp
-  double core_radius = 0.0;   // vortex core radius of the Biot-Savart kernel, m; 0: the lattice's default
+  double core_radius = 0.0;   // vortex core radius of the wake behind the shed row, m; 0: the default
+                              // (AeroConfig::wake_core_radius; the bound rings keep their own default)
   double shed_fraction = 0.25;  // newest shed vortex this fraction of U dt behind the trailing edge (Katz & Plotkin)
 };
 

@@ -12,9 +12,7 @@ enum class WingCondition { Forced, Free };
 
 // How a free wing's structure responds to its loads: Smith's quasi-static q = K^-1 f (Eq. 10 with the
 // inertia and damping of the deflection dropped), or M q'' + D q' + K q = f stepped by Newmark's rule
-// (core/structure/newmark.hpp). The quasi-static wing has no inertia of its own to resist the air's
-// unsteady (dGamma/dt) loads, which grow as 1 / dt: its iteration oscillates from step to step and
-// diverges as dt shrinks (docs/moth.md); the dynamic wing does not.
+// (core/structure/newmark.hpp), the structural dynamics Smith leaves for later work (docs/moth.md).
 enum class StructuralResponse { QuasiStatic, Dynamic };
 
 struct CouplingOptions {

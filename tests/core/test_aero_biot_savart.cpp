@@ -35,7 +35,9 @@ struct TestSheet {
     stream.assign(padded, 0.0);
     sheet_segment_strengths(gamma, rows, cols, span, stream);
   }
-  SheetView view() const { return {rows, cols, x.data(), y.data(), z.data(), span.data(), stream.data()}; }
+  SheetView view(double core_radius) const {
+    return {rows, cols, x.data(), y.data(), z.data(), span.data(), stream.data(), core_radius};
+  }
   Vec3 node(int r, int c) const {
     const int k = r * (cols + 1) + c;
     return {x[k], y[k], z[k]};
@@ -95,10 +97,10 @@ TEST(BiotSavart, RankineCoreIsSolidBodyInsideAndExactOutside) {
 
 TEST(BiotSavart, SheetKernelMatchesRingByRingSum) {
   const TestSheet s;
-  const SheetView v = s.view();
   const auto targets = some_targets();
   for (double rc : {0.0, 0.05}) {
-    BiotSavart bs(rc);
+    const SheetView v = s.view(rc);
+    BiotSavart bs;
     std::vector<Vec3> u(targets.size(), Vec3::Zero());
     bs.add(std::span<const SheetView>(&v, 1), targets, Images::none, u);
     for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -113,9 +115,9 @@ TEST(BiotSavart, SheetKernelMatchesRingByRingSum) {
 
 TEST(BiotSavart, ImagesAreTheReflectedSheetWithOppositeOrientation) {
   const TestSheet s;
-  const SheetView v = s.view();
+  const SheetView v = s.view(0.02);
   const auto targets = some_targets();
-  BiotSavart bs(0.02);
+  BiotSavart bs;
   std::vector<Vec3> only(targets.size(), Vec3::Zero()), both(targets.size(), Vec3::Zero()),
       none(targets.size(), Vec3::Zero());
   bs.add(std::span<const SheetView>(&v, 1), targets, Images::only, only);
@@ -131,13 +133,13 @@ TEST(BiotSavart, ImagesAreTheReflectedSheetWithOppositeOrientation) {
 
 TEST(BiotSavart, SameResultForAnyThreadCount) {
   const TestSheet s;
-  const SheetView v = s.view();
+  const SheetView v = s.view(0.01);
   const auto targets = some_targets();
   std::vector<std::vector<Vec3>> results;
   const int saved = omp_get_max_threads();
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
-    BiotSavart bs(0.01);
+    BiotSavart bs;
     std::vector<Vec3> u(targets.size(), Vec3::Zero());
     bs.add(std::span<const SheetView>(&v, 1), targets, Images::both, u);
     results.push_back(u);

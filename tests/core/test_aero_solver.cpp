@@ -226,6 +226,27 @@ TEST(AeroSolver, ZeroCoreRadiusMeansTheDefault) {
   EXPECT_EQ(AeroSolver(c).config().core_radius, expected);
   // A quarter of the shortest panel mid-line: 4 x 8 panels on a 1 x 2.63 plate, 0.25 chordwise.
   EXPECT_NEAR(expected, 0.25 * 0.25, 1e-15);
+  // Uniform panels: the median panel is the smallest, so the wake's core is the same.
+  EXPECT_EQ(AeroSolver(c).config().wake_core_radius, expected);
+}
+
+// On a planform whose panels shrink towards a pointed tip the wake's default core follows the median
+// panel, not the smallest: an ellipse's 6 x 12 lattice has its tip panels 2 % of the root chord long.
+TEST(AeroSolver, WakeCoreFollowsTheMedianPanel) {
+  const Lattice l = make_lattice(Planform::ellipse(0.5, 0.1), {6, 12, Spacing::Uniform, Spacing::Uniform});
+  std::vector<double> sides;
+  for (int i = 0; i < l.n_chord; ++i)
+    for (int j = 0; j < l.n_span; ++j) {
+      const double chord = (l.corners[l.node(i + 1, j)] - l.corners[l.node(i, j)] + l.corners[l.node(i + 1, j + 1)] -
+                            l.corners[l.node(i, j + 1)]).norm() / 2;
+      const double span = (l.corners[l.node(i, j + 1)] - l.corners[l.node(i, j)] + l.corners[l.node(i + 1, j + 1)] -
+                           l.corners[l.node(i + 1, j)]).norm() / 2;
+      sides.push_back(std::min(chord, span));
+    }
+  std::sort(sides.begin(), sides.end());
+  EXPECT_DOUBLE_EQ(default_core_radius(l), 0.25 * sides.front());
+  EXPECT_DOUBLE_EQ(default_wake_core_radius(l), 0.25 * sides[sides.size() / 2]);
+  EXPECT_GT(default_wake_core_radius(l), 3 * default_core_radius(l));
 }
 
 TEST(AeroSolver, RejectsBadConfigurationsNamingTheKey) {

@@ -48,7 +48,8 @@ TEST(CaseRun, EveryCaseSettingReachesTheSolver) {
   EXPECT_DOUBLE_EQ(c.dt, 0.002);
   EXPECT_EQ(c.steps, 7);
   EXPECT_EQ(c.wake, WakeModel::prescribed);
-  EXPECT_DOUBLE_EQ(c.core_radius, 0.002);
+  EXPECT_DOUBLE_EQ(c.wake_core_radius, 0.002);  // the bound rings keep their default
+  EXPECT_NEAR(c.core_radius, 0.25 * 0.1 / 3, 1e-15);
   EXPECT_DOUBLE_EQ(c.shed_fraction, 0.3);
   EXPECT_NEAR(c.reference_area, 0.6 * 0.1, 1e-15);  // both wings
 }
@@ -58,6 +59,7 @@ TEST(CaseRun, CoreRadiusDefaultsToAQuarterOfTheShortestPanelSide) {
   const AeroConfig c = aero_config(spec, build_case_model(spec));
   // Panels 0.1 / 3 m chordwise by 0.3 / 4 m spanwise: a quarter of 0.0333 m.
   EXPECT_NEAR(c.core_radius, 0.25 * 0.1 / 3, 1e-15);
+  EXPECT_EQ(c.wake_core_radius, 0.0);  // the solver's default (AeroSolver.WakeCoreFollowsTheMedianPanel)
   EXPECT_DOUBLE_EQ(c.shed_fraction, 0.25);
 }
 
