@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   register_check_command(app, action);
   register_run_command(app, action);
   register_modes_command(app, action);
+#if FLAPSIM_WITH_RENDER
+  register_render_command(app, action);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

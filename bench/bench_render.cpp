@@ -1,13 +1,25 @@
 // The wing model figure: building its scene (no GL) and drawing it offscreen (render + read back), at
-// the image tests' 640 x 360 and the figure's default 1280 x 720. llvmpipe draws with LP_NUM_THREADS
-// threads (default: one per core). Results in docs/performance.md.
+// the image tests' 640 x 360 and the figure's default 1280 x 720; and a frame of `flapsim render` of the
+// forced moth with a 3-beat wake at 1280 x 720, with and without the overlay (panel with force history,
+// colour bar, labels, time). llvmpipe draws with LP_NUM_THREADS threads (default: one per core).
+// Results in docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/aero/aero_solver.hpp"
+#include "core/case/case_model.hpp"
+#include "core/case/case_run.hpp"
 #include "core/geometry/lattice.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/model/wing_model.hpp"
+#include "core/output/force_row.hpp"
+#include "core/scene/case_panel.hpp"
 #include "core/scene/mesh_figure.hpp"
+#include "core/scene/wing_scene.hpp"
 #include "render/offscreen_renderer.hpp"
 
 using namespace flapsim;
@@ -36,6 +48,48 @@ void BM_RenderMeshFigure(benchmark::State& state) {
 }
 // Wall-clock time: llvmpipe rasterises on its own threads.
 BENCHMARK(BM_RenderMeshFigure)->Args({640, 360})->Args({1280, 720})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The last frame of assets/cases/moth_forced.toml run for three beats (its 6 x 12 lattice, 40 steps a
+// beat, free wake), as `flapsim render` draws it; without the overlay: no panel, colour bar, labels, time.
+scene::Scene moth_three_beat_frame(bool overlay) {
+  CaseSpec spec = load_case(asset_path("cases/moth_forced.toml"));
+  spec.time.steps = 3 * static_cast<int>(std::lround(spec.motion.period() / spec.time.dt)) + 1;
+  AeroSolver solver(aero_config(spec, build_case_model(spec)));
+  AeroSnapshot snapshot;
+  std::vector<ForceRow> rows;
+  scene::WingSceneScaler scaler(scene::WingField::DeltaCp);
+  for (int k = 0; k < spec.time.steps; ++k) {
+    solver.solve();
+    solver.commit(&snapshot);
+    rows.push_back({snapshot.step, snapshot.time, snapshot.totals});
+    scaler.add(snapshot);
+  }
+  scene::WingSceneOptions options;
+  options.freestream = solver.config().freestream.velocity();
+  if (overlay) {
+    options.panel = scene::Panel{spec.name, scene::case_panel_rows(spec), {}, scene::force_history_plot(rows)};
+    options.panel->plot->cursor_x = snapshot.time;
+  }
+  scene::Scene s = scene::wing_scene(snapshot, options, scaler.scales());
+  if (!overlay) {
+    s.colour_bar.reset();
+    s.time.reset();
+    s.labels.clear();
+  }
+  return s;
+}
+
+void BM_RenderMothWakeFrame(benchmark::State& state) {
+  const bool overlay = state.range(0) != 0;
+  static const scene::Scene with = moth_three_beat_frame(true), without = moth_three_beat_frame(false);
+  const scene::Scene& scene = overlay ? with : without;
+  render::OffscreenRenderer renderer(render::GlBackend::OSMesa, 1280, 720);
+  state.SetLabel(std::string(overlay ? "overlay, " : "no overlay, ") + std::to_string(scene.triangle_count()) +
+                 " triangles, " + std::to_string(scene.segments.size()) + " segments, " + renderer.context().renderer());
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(scene));
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderMothWakeFrame)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace flapsim::render {
 namespace {
@@ -59,6 +61,61 @@ void legend_sample(const scene::LegendEntry& e, float scale) {
   ImGui::Dummy(box);
 }
 
+std::string format_value(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+// The plot's title, a framed box with the series as polylines over the data's range (y including 0, a
+// light zero line), the cursor as a vertical line, the ranges' ends as numbers and a legend of the series.
+void plot_box(const scene::Plot& plot, float scale) {
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::TextWrapped("%s", plot.title.c_str());
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = 0, y_hi = 0;
+  for (const scene::PlotSeries& s : plot.series) {
+    for (double x : s.x) x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+    for (double y : s.y) y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  }
+  if (!(x_lo < x_hi)) x_lo = 0, x_hi = 1;
+  if (!(y_lo < y_hi)) y_hi = y_lo + 1;
+  const ImVec2 size(std::max(ImGui::GetContentRegionAvail().x, 200.0f * scale), 90.0f * scale);
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  auto at = [&](double x, double y) {
+    return ImVec2(p.x + static_cast<float>((x - x_lo) / (x_hi - x_lo)) * size.x,
+                  p.y + static_cast<float>((y_hi - y) / (y_hi - y_lo)) * size.y);
+  };
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  list->PushClipRect(p, ImVec2(p.x + size.x, p.y + size.y), true);
+  list->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(255, 255, 255, 255));
+  list->AddLine(at(x_lo, 0), at(x_hi, 0), IM_COL32(190, 190, 190, 255), scale);
+  std::vector<ImVec2> points;
+  for (const scene::PlotSeries& s : plot.series) {
+    points.clear();
+    for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) points.push_back(at(s.x[k], s.y[k]));
+    list->AddPolyline(points.data(), static_cast<int>(points.size()), to_imgui(s.colour), 0, 1.5f * scale);
+  }
+  if (plot.cursor_x) list->AddLine(at(*plot.cursor_x, y_lo), at(*plot.cursor_x, y_hi), IM_COL32(30, 30, 30, 255), scale);
+  list->PopClipRect();
+  list->AddRect(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(60, 60, 60, 255), 0, 0, scale);
+  const std::string top = format_value(y_hi), bottom = format_value(y_lo);
+  list->AddText(ImVec2(p.x + 2 * scale, p.y + scale), IM_COL32(90, 90, 90, 255), top.c_str());
+  list->AddText(ImVec2(p.x + 2 * scale, p.y + size.y - ImGui::GetTextLineHeight() - scale), IM_COL32(90, 90, 90, 255),
+                bottom.c_str());
+  ImGui::Dummy(size);
+  const std::string left = format_value(x_lo), right = format_value(x_hi);
+  const float x0 = ImGui::GetCursorPosX();
+  ImGui::TextUnformatted(left.c_str());
+  ImGui::SameLine(x0 + size.x - ImGui::CalcTextSize(right.c_str()).x);
+  ImGui::TextUnformatted(right.c_str());
+  for (const scene::PlotSeries& s : plot.series) {
+    legend_sample({scene::LegendEntry::Kind::Line, s.name, s.colour, 1.5f, scene::Marker::Disc}, scale);
+    ImGui::SameLine();
+    ImGui::TextUnformatted(s.name.c_str());
+  }
+}
+
 // In the top-right corner; as wide as the part of the image right of the viewport when that is at least
 // 100 px (at UI scale 1) wide, with the title wrapped to it, else as wide as its contents.
 void panel_window(const scene::Panel& panel, const PixelRect& viewport, float scale) {
@@ -91,13 +148,8 @@ void panel_window(const scene::Panel& panel, const PixelRect& viewport, float sc
       ImGui::TextUnformatted(e.text.c_str());
     }
   }
+  if (panel.plot) plot_box(*panel.plot, scale);
   ImGui::End();
-}
-
-std::string format_value(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
 }
 
 void colour_bar_window(const scene::ColourBar& bar, float scale) {

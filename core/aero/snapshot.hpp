@@ -18,6 +18,8 @@ struct WingSnapshot {
   std::vector<double> circulation;       // ring strengths, (n_chord x n_span), m^2/s; positive: lift of the
                                          // right wing in a +x freestream (images: the same sense, mirrored)
   std::vector<double> delta_cp;          // (n_chord x n_span): (p_lower - p_upper) / q_ref
+  std::vector<double> deflection;        // (n_chord+1) x (n_span+1): corner displacement along the wing normal, m;
+                                         // empty for a rigid wing
   std::vector<Vec3> wake_nodes;          // in {i}, (wake_rows+1) x (n_span+1); row 0 is the shed row behind
                                          // the trailing edge, then the wake from newest to oldest
   std::vector<double> wake_circulation;  // (wake_rows x n_span), row 0 newest

@@ -24,11 +24,8 @@ std::string format(const char* fmt, double value) {
 }
 
 // An arrow from `from` to `to` with a head of two short segments, and its name at the tip.
-void add_arrow(Scene& scene, const Vec3& from, const Vec3& to, const std::string& name, const Vec2& name_offset_px) {
-  const Vec3 along = to - from;
-  const Vec3 side = Vec3(0, 0, 1).cross(along);
-  scene.segments.push_back({from, to, mesh_style::annotation, 1.5f});
-  for (double s : {-1.0, 1.0}) scene.segments.push_back({to, to - 0.25 * along + 0.15 * s * side, mesh_style::annotation, 1.5f});
+void add_named_arrow(Scene& scene, const Vec3& from, const Vec3& to, const std::string& name, const Vec2& name_offset_px) {
+  add_arrow(scene, from, to, mesh_style::annotation, 1.5f);
   scene.labels.push_back({to, name, mesh_style::annotation, name_offset_px});
 }
 
@@ -142,8 +139,8 @@ Scene mesh_figure_scene(const WingModel& model, const Lattice& lattice, std::opt
                           mesh_style::annotation, {0, -8}});
   const double arrow = 0.1 * span;
   const Vec3 axes_origin(structure.lo.x(), structure.lo.y() - 2.0 * arrow, 0);
-  add_arrow(scene, axes_origin, axes_origin + Vec3(arrow, 0, 0), "x", {0, 16});
-  add_arrow(scene, axes_origin, axes_origin + Vec3(0, arrow, 0), "y", {0, 16});
+  add_named_arrow(scene, axes_origin, axes_origin + Vec3(arrow, 0, 0), "x", {0, 16});
+  add_named_arrow(scene, axes_origin, axes_origin + Vec3(0, arrow, 0), "y", {0, 16});
   const double bar = 0.01;  // 10 mm
   add_scale_bar(scene, Vec3(lattice_offset.x() + lattice_only.hi.x() + 0.6 * gap, structure.hi.y() - bar, 0), bar,
                 "10 mm");

@@ -58,4 +58,14 @@ void add_quad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const V
   add_triangle(scene, a, c, d, colour);
 }
 
+void add_arrow(Scene& scene, const Vec3& from, const Vec3& to, const Colour& colour, float width_px,
+               const Vec3& head_normal) {
+  const Vec3 along = to - from;
+  Vec3 side = head_normal.cross(along);
+  if (side.norm() < 1e-9 * along.norm()) side = Vec3(head_normal.y(), head_normal.z(), head_normal.x()).cross(along);
+  if (side.norm() > 0) side *= along.norm() / side.norm();
+  scene.segments.push_back({from, to, colour, width_px});
+  for (double s : {-1.0, 1.0}) scene.segments.push_back({to, to - 0.25 * along + 0.15 * s * side, colour, width_px});
+}
+
 }  // namespace flapsim::scene

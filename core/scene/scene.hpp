@@ -86,12 +86,28 @@ struct LegendEntry {
   Marker marker = Marker::Disc;
 };
 
+// One line of a plot: y(x) through the points in order.
+struct PlotSeries {
+  std::string name;
+  Colour colour;
+  std::vector<double> x, y;  // (points)
+};
+
+// A small line plot (e.g. a force history against time) with a vertical cursor at `cursor_x` (the
+// current time); the axes span the series' data, y always including 0.
+struct Plot {
+  std::string title;  // with the unit, e.g. "force (mN) vs t (s)"
+  std::vector<PlotSeries> series;
+  std::optional<double> cursor_x;
+};
+
 // A text panel in the image's top-right corner, as wide as the room right of the camera's viewport (when
-// there is some) with the title wrapped to it: a title, name/value rows and a legend.
+// there is some) with the title wrapped to it: a title, name/value rows, a legend and a plot.
 struct Panel {
   std::string title;
   std::vector<std::pair<std::string, std::string>> rows;
   std::vector<LegendEntry> legend;
+  std::optional<Plot> plot;
 };
 
 struct Scene {
@@ -128,5 +144,10 @@ Bounds scene_bounds(const Scene& scene);  // triangles, segments, points and lab
 // of the plane through a, b, c and one colour.
 void add_triangle(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Colour& colour);
 void add_quad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Colour& colour);
+
+// A line from `from` to `to` and a head of two short segments at `to`, in the plane through the line
+// normal to `head_normal` (any other direction when the two are parallel).
+void add_arrow(Scene& scene, const Vec3& from, const Vec3& to, const Colour& colour, float width_px,
+               const Vec3& head_normal = Vec3(0, 0, 1));
 
 }  // namespace flapsim::scene

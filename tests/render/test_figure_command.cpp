@@ -2,66 +2,17 @@
 // a bad option stopping with one line before any work and leaving nothing behind.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <random>
-#include <sstream>
 #include <string>
 
+#include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-class FigureCommand : public ::testing::Test {
- protected:
-  struct Run {
-    int status = -1;
-    std::string out, err;
-  };
-
-  FigureCommand() {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("flapsim-figure-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  ~FigureCommand() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  // `flapsim <args>` run in the scratch directory; stdout read through a pipe, stderr through a file.
-  Run flapsim(const std::string& args) const {
-    const fs::path err_file = dir_.parent_path() / (dir_.filename().string() + ".stderr");
-    const std::string command =
-        "cd '" + dir_.string() + "' && '" FLAPSIM_BINARY "' " + args + " 2>'" + err_file.string() + "'";
-    Run run;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[256];
-    while (std::fgets(buffer, sizeof buffer, pipe)) run.out += buffer;
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::stringstream err;
-    err << std::ifstream(err_file).rdbuf();
-    run.err = err.str();
-    fs::remove(err_file);
-    return run;
-  }
-
-  bool empty() const { return fs::is_empty(dir_); }
-  const fs::path& dir() const { return dir_; }
-
- private:
-  fs::path dir_;
-};
-
-}  // namespace
+using FigureCommand = flapsim::test_support::CommandTest;
 
 TEST_F(FigureCommand, MeshWritesThePngOfTheRequestedSizeAndPrintsItsPath) {
   const Run r = flapsim("figure mesh -o figs --size 400x300 --lattice 4x8 --gl osmesa");
@@ -89,7 +40,7 @@ TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
     const char* error;
   };
   const Case cases[] = {
-      {"figure wing", "flapsim: error: figure 'wing': no such figure; valid names: mesh\n"},
+      {"figure wing", "flapsim: error: figure 'wing': no such figure; valid names: mesh, wake\n"},
       {"figure mesh --size 0x720",
        "flapsim: error: --size: expected WIDTHxHEIGHT (pixels, e.g. 1280x720) with two positive whole numbers, got "
        "'0x720'\n"},

@@ -1,0 +1,47 @@
+// `flapsim render CASE.toml -o DIR`: runs the case into DIR (as `flapsim run`) and draws its frames,
+// DIR/frames/frame_NNNNN.png, sampled by simulation time (docs/rendering.md).
+#include "app/commands.hpp"
+#include "app/render_job.hpp"
+#include "core/scene/wing_scene.hpp"
+
+namespace flapsim::app {
+namespace {
+
+std::string listed(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
+
+void register_render_command(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand(
+      "render",
+      "Run a case into DIR (forces.csv, snapshots.bin, summary.json) and draw its wings and wake as "
+      "DIR/frames/frame_NNNNN.png. Frame k shows simulation time t_k = k / (fps * slowdown), from the last "
+      "step at or before t_k; colour ranges and the camera are fixed over the whole animation.");
+  static RenderRequest r;
+  cmd->add_option("case", r.case_file, "The case file (CASE.toml)")->required();
+  cmd->add_option("-o,--output", r.output_dir, "Output directory (default: out/<case name>)");
+  cmd->add_option("--fps", r.fps, "Frames per second of video")->capture_default_str();
+  cmd->add_option("--slowdown", r.slowdown,
+                  "Simulation seconds are stretched this much on screen (default: one wing beat in 1.5 s)");
+  cmd->add_option("--size", r.size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--field", r.field, "Colour of the wing: " + listed(scene::wing_field_names()))->capture_default_str();
+  cmd->add_option("--camera", r.camera, "Camera preset: " + listed(scene::camera_preset_names()))->capture_default_str();
+  cmd->add_option("--azimuth-deg", r.azimuth_deg, "Camera azimuth, deg: 0 from ahead, 90 from the right wing");
+  cmd->add_option("--elevation-deg", r.elevation_deg, "Camera elevation, deg: positive from above");
+  cmd->add_option("--distance", r.distance, "Camera distance, times the one that frames the wings and wake")
+      ->capture_default_str();
+  cmd->add_flag("!--no-panels", r.panels, "No panel (case, time, step, force history)");
+  cmd->add_flag("!--no-wake", r.wake, "Do not draw the wake");
+  cmd->add_option("--gl", r.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();
+  cmd->add_option("--cycles", r.cycles, "Run this many wing beats instead of the case's length");
+  cmd->add_option("--duration", r.duration_s, "Run this many seconds instead of the case's length");
+  cmd->add_option("--threads", r.threads, "OpenMP threads (default: every core)")->check(CLI::PositiveNumber);
+  cmd->add_flag("-q,--quiet", r.quiet, "No progress bars, no closing line");
+  cmd->callback([&action] { action = [] { return render_case(r); }; });
+}
+
+}  // namespace flapsim::app

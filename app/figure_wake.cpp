@@ -1,0 +1,13 @@
+#include "app/figure_wake.hpp"
+
+#include "core/case/case_spec.hpp"
+#include "core/io/staged_output.hpp"
+#include "core/scene/wake_figure.hpp"
+
+namespace flapsim::app {
+
+scene::Scene wake_figure() {
+  return scene::wake_figure_scene(load_case(asset_path("cases/moth_forced.toml")), 16.0 / 9.0);
+}
+
+}  // namespace flapsim::app

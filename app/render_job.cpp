@@ -1,0 +1,155 @@
+#include "app/render_job.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/figure.hpp"
+#include "app/progress.hpp"
+#include "core/case/case_run.hpp"
+#include "core/common/errors.hpp"
+#include "core/output/aero_frames.hpp"
+#include "core/scene/case_panel.hpp"
+#include "core/scene/frame_schedule.hpp"
+#include "core/scene/wing_scene.hpp"
+#include "render/frame_sink.hpp"
+#include "render/offscreen_renderer.hpp"
+
+namespace flapsim::app {
+namespace {
+
+constexpr double kRad = M_PI / 180.0;
+
+// Everything the options say, checked.
+struct RenderSettings {
+  int width = 0, height = 0;
+  render::GlBackend backend = render::GlBackend::Auto;
+  scene::WingSceneOptions scene;
+};
+
+void require_positive(double value, const std::string& option) {
+  if (!(value > 0) || !std::isfinite(value))
+    throw InputError(option + ": expected a positive number, got " + format_number(value));
+}
+
+RenderSettings check_options(const RenderRequest& r) {
+  RenderSettings s;
+  const Dimensions size = parse_dimensions(r.size, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
+  render::check_image_size(size.first, size.second, "--size");
+  s.width = size.first, s.height = size.second;
+  s.backend = render::parse_gl_backend(r.gl, "--gl");
+  s.scene.field = scene::parse_wing_field(r.field, "--field");
+  s.scene.camera = scene::camera_preset(r.camera, "--camera");
+  if (r.azimuth_deg) s.scene.camera.azimuth = *r.azimuth_deg * kRad;
+  if (r.elevation_deg) s.scene.camera.elevation = *r.elevation_deg * kRad;
+  require_positive(r.distance, "--distance");
+  s.scene.camera.distance = r.distance;
+  s.scene.aspect = static_cast<double>(s.width) / s.height;
+  s.scene.wake_lines = r.wake;
+  require_positive(r.fps, "--fps");
+  if (r.slowdown) require_positive(*r.slowdown, "--slowdown");
+  if (r.cycles && r.duration_s) throw InputError("--cycles and --duration: give at most one");
+  if (r.cycles) require_positive(*r.cycles, "--cycles");
+  if (r.duration_s) require_positive(*r.duration_s, "--duration");
+  return s;
+}
+
+// The case with the run length the options ask for: steps = round(length / dt) + 1 (step 0 at t = 0).
+CaseSpec load_with_length(const RenderRequest& r) {
+  CaseSpec spec = load_case(r.case_file);
+  if (r.cycles && !spec.motion.periodic())
+    throw InputError("--cycles: the case's motion is not periodic; give --duration instead");
+  const std::optional<double> length = r.cycles ? std::optional(*r.cycles * spec.motion.period()) : r.duration_s;
+  if (length) spec.time.steps = static_cast<int>(std::lround(*length / spec.time.dt)) + 1;
+  return spec;
+}
+
+// Where the frames go: the PNG sequence, and (issue 6, branch `video`) the video encoder's sink.
+std::vector<std::unique_ptr<render::FrameSink>> make_sinks(const StagedOutput& out) {
+  std::vector<std::unique_ptr<render::FrameSink>> sinks;
+  sinks.push_back(std::make_unique<render::PngSequenceSink>(out.file("frames")));
+  return sinks;
+}
+
+// Draws the frames of `schedule` from the run's snapshots.bin, with colour ranges and camera fixed by
+// every frame of it, into every sink. Returns the frames drawn.
+int draw_frames(const SnapshotReader& reader, const std::vector<scene::FrameTime>& schedule,
+                scene::WingSceneOptions options,
+                render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<render::FrameSink>>& sinks,
+                bool quiet) {
+  const nlohmann::json& metadata = reader.metadata();
+  const auto snapshot = [&](std::size_t step) { return aero_snapshot(reader.frame(step), metadata); };
+  scene::WingSceneScaler scaler(options.field);
+  for (std::size_t k = 0; k < reader.frames(); ++k) scaler.add(snapshot(k));
+  const scene::WingSceneScales scales = scaler.scales();
+
+  ProgressBar bar(static_cast<int>(schedule.size()), !quiet);
+  int drawn = 0;
+  for (const scene::FrameTime& frame : schedule) {
+    if (static_cast<std::size_t>(frame.step) >= reader.frames()) break;  // a run stopped early
+    if (options.panel) options.panel->plot->cursor_x = frame.t;
+    scene::Scene s = scene::wing_scene(snapshot(frame.step), options, scales);
+    s.time = frame.t;
+    const render::Image image = renderer.render(s);
+    for (auto& sink : sinks) sink->add(image, frame.t);
+    bar.update(++drawn);
+  }
+  bar.finish();
+  return drawn;
+}
+
+}  // namespace
+
+int render_case(const RenderRequest& request) {
+  RenderSettings settings = check_options(request);
+  CaseRun case_run(load_with_length(request));  // the case validated here, before any output exists
+  const CaseSpec& spec = case_run.spec();
+  const double slowdown = request.slowdown.value_or(
+      scene::default_slowdown(spec.motion.periodic() ? std::optional(spec.motion.period()) : std::nullopt));
+  const std::vector<scene::FrameTime> schedule = scene::frame_schedule(spec.time.dt, spec.time.steps, request.fps, slowdown);
+  const std::filesystem::path dir = request.output_dir.empty() ? std::filesystem::path("out") / spec.name : request.output_dir;
+  StagedOutput out(dir);
+  std::unique_ptr<render::OffscreenRenderer> renderer;
+  try {
+    renderer = std::make_unique<render::OffscreenRenderer>(settings.backend, settings.width, settings.height);
+  } catch (const render::GlUnavailable& e) {
+    std::fprintf(stderr, "flapsim: unavailable: %s\n", e.what());
+    return kExitUnavailable;
+  }
+  if (!request.quiet) std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer->context().description().c_str());
+
+  if (request.threads > 0) omp_set_num_threads(request.threads);
+  ProgressBar run_bar(spec.time.steps, !request.quiet);
+  CaseRunOptions run_options;
+  run_options.threads = omp_get_max_threads();
+  run_options.on_step = [&run_bar](int done) { run_bar.update(done); };
+  const RunSummary summary = case_run.run(out, run_options);
+  run_bar.finish();
+
+  settings.scene.freestream = case_run.solver().config().freestream.velocity();
+  if (request.panels) {
+    settings.scene.panel = scene::Panel{spec.name, scene::case_panel_rows(spec), {}, scene::force_history_plot(summary.rows)};
+  }
+  int drawn = 0;
+  if (!summary.rows.empty()) {
+    const SnapshotReader reader(out.file("snapshots.bin"));
+    auto sinks = make_sinks(out);
+    drawn = draw_frames(reader, schedule, settings.scene, *renderer, sinks, request.quiet);
+  }
+  out.commit();
+  if (summary.status != "ok") {
+    std::fprintf(stderr, "flapsim: numerical error: %s; the %zu steps before it and %d frames are in %s\n",
+                 summary.error.c_str(), summary.rows.size(), drawn, dir.string().c_str());
+    return kExitNumericalError;
+  }
+  if (!request.quiet)
+    std::printf("%s: %zu steps, %d frames (%g fps, slowdown %.3g) -> %s\n", spec.name.c_str(), summary.rows.size(),
+                drawn, request.fps, slowdown, (dir / "frames").string().c_str());
+  return kExitOk;
+}
+
+}  // namespace flapsim::app

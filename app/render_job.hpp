@@ -1,0 +1,34 @@
+// `flapsim render`: runs a case into DIR as `flapsim run` does (forces.csv, snapshots.bin, summary.json)
+// and draws its frames, sampled by simulation time (core/scene/frame_schedule.hpp), into DIR/frames/.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace flapsim::app {
+
+struct RenderRequest {
+  std::string case_file;
+  std::filesystem::path output_dir;  // default: out/<case name>
+  double fps = 30;
+  std::optional<double> slowdown;    // default: one period lasts 1.5 s of video (scene::default_slowdown)
+  std::string size = "1280x720";     // WIDTHxHEIGHT, pixels
+  std::string field = "delta_cp";    // scene::wing_field_names()
+  std::string camera = "iso";        // scene::camera_preset_names()
+  std::optional<double> azimuth_deg, elevation_deg;  // override the preset's
+  double distance = 1;               // times the distance that frames the last frame's wings and wake
+  bool panels = true;                // the ImGui panel (case, time, step, force history)
+  bool wake = true;                  // the wake lattice
+  std::string gl = "auto";           // osmesa, egl or auto
+  std::optional<double> cycles, duration_s;  // run length instead of the case's; at most one
+  int threads = 0;                   // OpenMP threads; 0: every core
+  bool quiet = false;
+};
+
+// Checks every option, the case and DIR before any work (InputError naming the option), then runs and
+// draws. Returns the exit status: kExitUnavailable when no GL context can be made (nothing written),
+// kExitNumericalError when the run stops early (the steps before it are kept and drawn).
+int render_case(const RenderRequest& request);
+
+}  // namespace flapsim::app

@@ -1,0 +1,80 @@
+#include "core/scene/case_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace flapsim::scene {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+std::string format(const char* fmt, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, fmt, value);
+  return text;
+}
+
+// Half the peak-to-peak of a periodic signal, from 256 samples over its period.
+double amplitude(const PeriodicSignal& signal) {
+  constexpr int kSamples = 256;
+  double lo = INFINITY, hi = -INFINITY;
+  for (int k = 0; k < kSamples; ++k) {
+    const double v = signal.at(signal.period() * k / kSamples).value;
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  return 0.5 * (hi - lo);
+}
+
+std::string amplitudes(const MotionSpec& m) {
+  switch (m.kind) {
+    case MotionKind::Fixed: return "fixed wing";
+    case MotionKind::Heave: return format("heave %.3g mm", 1e3 * m.amplitude);
+    case MotionKind::Pitch: return format("pitch %.3g deg", kDeg * m.amplitude);
+    case MotionKind::RootAngles: break;
+  }
+  std::string text;
+  const std::pair<const char*, const PeriodicSignal*> angles[] = {
+      {"flap", m.angles.phi.get()}, {"pitch", m.angles.theta.get()}, {"lead-lag", m.angles.psi.get()}};
+  for (const auto& [name, signal] : angles)
+    if (signal) text += (text.empty() ? "" : ", ") + std::string(name) + format(" %.3g", kDeg * amplitude(*signal));
+  return text.empty() ? "none" : text + " deg";
+}
+
+const char* wake_name(WakeModel w) {
+  switch (w) {
+    case WakeModel::none: return "none";
+    case WakeModel::prescribed: return "prescribed";
+    case WakeModel::free: return "free";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> case_panel_rows(const CaseSpec& spec) {
+  const auto& st = spec.structure;
+  return {
+      {"case", spec.name},
+      {"frequency", spec.motion.periodic() ? format("%.3g Hz", spec.motion.frequency_hz) : "-"},
+      {"amplitudes", amplitudes(spec.motion)},
+      {"speed", format("%.3g m/s", spec.flow.speed)},
+      {"stiffness factor", !st ? "- (rigid)" : st->stiffness_factor ? format("%.3g", *st->stiffness_factor) : "model's"},
+      {"wake model", wake_name(spec.wake.model)},
+      {"wing", "forced"},
+  };
+}
+
+Plot force_history_plot(const std::vector<ForceRow>& rows) {
+  PlotSeries vertical{"vertical F_z", {0.84f, 0.37f, 0.00f, 1.0f}, {}, {}};
+  PlotSeries horizontal{"horizontal F_x", {0.00f, 0.45f, 0.70f, 1.0f}, {}, {}};
+  for (const ForceRow& r : rows) {
+    vertical.x.push_back(r.t);
+    vertical.y.push_back(1e3 * r.loads.force_i.z());
+    horizontal.x.push_back(r.t);
+    horizontal.y.push_back(1e3 * r.loads.force_i.x());
+  }
+  return {"force (mN) against t (s)", {vertical, horizontal}, std::nullopt};
+}
+
+}  // namespace flapsim::scene

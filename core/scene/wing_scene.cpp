@@ -1,0 +1,338 @@
+#include "core/scene/wing_scene.hpp"
+
+#include <algorithm>
+#include <array>
+#include <initializer_list>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/common/errors.hpp"
+
+namespace flapsim::scene {
+namespace {
+
+constexpr double kRad = M_PI / 180.0;
+
+namespace style {
+constexpr Colour plain_wing{0.80f, 0.78f, 0.70f, 1.0f};  // no field
+constexpr Colour wireframe{0.25f, 0.25f, 0.25f, 1.0f};
+constexpr Colour body{0.55f, 0.45f, 0.35f, 1.0f};
+constexpr Colour annotation{0.15f, 0.15f, 0.15f, 1.0f};
+constexpr Colour freestream{0.00f, 0.45f, 0.70f, 1.0f};
+constexpr float wireframe_px = 1.0f;
+constexpr float wake_px = 1.5f;
+constexpr float arrow_px = 2.0f;
+constexpr float wake_quad_alpha = 0.35f;
+}  // namespace style
+
+struct Preset {
+  const char* name;
+  double azimuth_deg, elevation_deg;
+};
+constexpr std::array<Preset, 5> kPresets = {{
+    {"iso", 40, 25},
+    {"front_underside", 25, -30},
+    {"top", 0, 90},
+    {"side", 90, 0},
+    {"front", 0, 0},
+}};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// The value at fraction q of the sorted values (nearest rank); `values` is reordered.
+double quantile(std::vector<double>& values, double q) {
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+std::string format(const char* fmt, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, fmt, value);
+  return text;
+}
+
+// A (rows+1) x (cols+1) grid of nodes, row-major: node (i, j) at i (cols+1) + j.
+struct Grid {
+  const std::vector<Vec3>& nodes;
+  int rows, cols;
+  const Vec3& at(int i, int j) const { return nodes[static_cast<std::size_t>(i) * (cols + 1) + j]; }
+};
+
+// Each edge of the grid once: cols (rows+1) along the rows, then rows (cols+1) across them. colour(i0,
+// j0, i1, j1) gets the cells on either side of the edge (-1 or rows/cols where there is none).
+template <class EdgeColour>
+void add_grid_edges(Scene& scene, const Grid& g, float width_px, EdgeColour colour) {
+  for (int i = 0; i <= g.rows; ++i)
+    for (int j = 0; j < g.cols; ++j) scene.segments.push_back({g.at(i, j), g.at(i, j + 1), colour(i - 1, j, i, j), width_px});
+  for (int i = 0; i < g.rows; ++i)
+    for (int j = 0; j <= g.cols; ++j) scene.segments.push_back({g.at(i, j), g.at(i + 1, j), colour(i, j - 1, i, j), width_px});
+}
+
+// Corner normals: the mean of the adjacent panels' diagonal cross products, for smooth shading.
+std::vector<Vec3> corner_normals(const Grid& g) {
+  std::vector<Vec3> n(g.nodes.size(), Vec3::Zero());
+  for (int i = 0; i < g.rows; ++i)
+    for (int j = 0; j < g.cols; ++j) {
+      const Vec3 panel = (g.at(i + 1, j + 1) - g.at(i, j)).cross(g.at(i, j + 1) - g.at(i + 1, j));
+      for (auto [a, b] : std::initializer_list<std::pair<int, int>>{{i, j}, {i + 1, j}, {i, j + 1}, {i + 1, j + 1}})
+        n[static_cast<std::size_t>(a) * (g.cols + 1) + b] += panel;
+    }
+  for (Vec3& v : n) v = v.norm() > 0 ? Vec3(v.normalized()) : Vec3(0, 0, 1);
+  return n;
+}
+
+// Two triangles per panel, (i, j) (i+1, j) (i+1, j+1) and (i, j) (i+1, j+1) (i, j+1), smooth normals.
+template <class CornerColour>
+void add_surface(Scene& scene, const Grid& g, CornerColour colour) {
+  const std::vector<Vec3> normals = corner_normals(g);
+  auto vertex = [&](int i, int j, int pi, int pj) {
+    return Vertex{g.at(i, j), normals[static_cast<std::size_t>(i) * (g.cols + 1) + j], colour(i, j, pi, pj)};
+  };
+  for (int i = 0; i < g.rows; ++i)
+    for (int j = 0; j < g.cols; ++j)
+      for (const auto& [ci, cj] : std::initializer_list<std::pair<int, int>>{
+               {i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j}, {i + 1, j + 1}, {i, j + 1}})
+        scene.triangles.push_back(vertex(ci, cj, i, j));
+}
+
+void add_wing(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& options, const ColourMap& field_map) {
+  const Grid g{wing.corners, wing.n_chord, wing.n_span};
+  const std::vector<double> values = field_values(wing, options.field);
+  const int panel_cols = wing.n_span;
+  add_surface(scene, g, [&](int i, int j, int pi, int pj) {
+    switch (options.field) {
+      case WingField::None: return style::plain_wing;
+      case WingField::Deflection: return field_map(values[static_cast<std::size_t>(i) * (g.cols + 1) + j]);
+      default: return field_map(values[static_cast<std::size_t>(pi) * panel_cols + pj]);
+    }
+  });
+  if (options.wireframe)
+    add_grid_edges(scene, g, style::wireframe_px, [](int, int, int, int) { return style::wireframe; });
+}
+
+void add_wake(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& options, const ColourMap& wake_map) {
+  if (wing.wake_rows == 0) return;
+  const Grid g{wing.wake_nodes, wing.wake_rows, wing.n_span};
+  auto ring = [&](int i, int j) { return wing.wake_circulation[static_cast<std::size_t>(i) * wing.n_span + j]; };
+  auto inside = [&](int i, int j) { return i >= 0 && i < g.rows && j >= 0 && j < g.cols; };
+  if (options.wake_lines)
+    add_grid_edges(scene, g, style::wake_px, [&](int i0, int j0, int i1, int j1) {
+      double sum = 0;
+      int n = 0;
+      for (auto [i, j] : std::initializer_list<std::pair<int, int>>{{i0, j0}, {i1, j1}})
+        if (inside(i, j)) sum += ring(i, j), ++n;
+      return wake_map(sum / n);
+    });
+  if (options.wake_quads)
+    add_surface(scene, g, [&](int, int, int pi, int pj) { return wake_map(ring(pi, pj)).with_alpha(style::wake_quad_alpha); });
+}
+
+// A slim ellipsoid along x around the root chord of the first wing: 2.5 root chords long, a quarter of
+// one thick; between the wings of a pair, beside the root (-y) of a single wing.
+void add_body(Scene& scene, const AeroSnapshot& snapshot) {
+  const WingSnapshot& w = snapshot.wings.front();
+  const Grid g{w.corners, w.n_chord, w.n_span};
+  const double root_chord = (g.at(w.n_chord, 0) - g.at(0, 0)).norm();
+  const double a = 1.25 * root_chord, b = 0.25 * root_chord;
+  const bool pair = snapshot.wings.size() > 1;
+  const Vec3 centre = 0.5 * (g.at(0, 0) + g.at(w.n_chord, 0)) + Vec3(0.1 * root_chord, pair ? 0.0 : -b, 0);
+  constexpr int kAround = 24, kAlong = 12;
+  std::vector<Vec3> nodes;  // (kAlong+1) x (kAround+1), pole to pole
+  for (int i = 0; i <= kAlong; ++i)
+    for (int j = 0; j <= kAround; ++j) {
+      const double u = M_PI * i / kAlong, v = 2 * M_PI * j / kAround;
+      nodes.push_back(centre + Vec3(-a * std::cos(u), b * std::sin(u) * std::cos(v), b * std::sin(u) * std::sin(v)));
+    }
+  add_surface(scene, Grid{nodes, kAlong, kAround}, [](int, int, int, int) { return style::body; });
+}
+
+double semispan(const WingSnapshot& w) {
+  const Grid g{w.corners, w.n_chord, w.n_span};
+  return (g.at(0, w.n_span) - g.at(0, 0)).norm();
+}
+
+// An x, y, z triad ahead of the root and the freestream arrow ahead of the right wing's mid-span.
+void add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSceneOptions& options) {
+  const WingSnapshot& w = snapshot.wings.front();
+  const double s = semispan(w);
+  const Vec3 root = w.corners.front();
+  if (options.axes) {
+    const Vec3 origin = root - Vec3(0.5 * s, 0, 0);
+    const double length = 0.2 * s;
+    const std::array<std::pair<Vec3, const char*>, 3> axes = {{{Vec3::UnitX(), "x"}, {Vec3::UnitY(), "y"}, {Vec3::UnitZ(), "z"}}};
+    for (const auto& [axis, name] : axes) {
+      add_arrow(scene, origin, origin + length * axis, style::annotation, 1.5f, Vec3::UnitX().cross(axis) + 0.5 * Vec3::UnitZ());
+      scene.labels.push_back({origin + length * axis, name, style::annotation, {0, -2}});
+    }
+  }
+  const double speed = options.freestream.norm();
+  if (options.freestream_arrow && speed > 0) {
+    const Vec3 direction = options.freestream / speed;
+    const Vec3 start = root + Vec3(-1.0 * s, 0.5 * s, 0);
+    add_arrow(scene, start, start + 0.4 * s * direction, style::freestream, style::arrow_px);
+    scene.labels.push_back({start, format("U = %.3g m/s", speed), style::freestream, {0, -4}});
+  }
+}
+
+// Looks at the centre of `framing` from the orbit's direction, just far enough (times its distance) that
+// every corner of the bounds is inside the field of view (vertical fov_y, horizontal from the aspect).
+Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspect, const Viewport& viewport) {
+  Camera c;
+  c.projection = Projection::Perspective;
+  c.fov_y = 0.6;
+  c.viewport = viewport;
+  const double ce = std::cos(orbit.elevation), se = std::sin(orbit.elevation);
+  const double ca = std::cos(orbit.azimuth), sa = std::sin(orbit.azimuth);
+  const Vec3 to_eye(-ce * ca, ce * sa, se);
+  // Looking straight down (or up) the up vector is the moth's forward direction (-x at azimuth 0).
+  c.up = std::abs(ce) < 1e-6 ? Vec3(-ca, sa, 0) : Vec3::UnitZ();
+  const Vec3 right = (-to_eye).cross(c.up).normalized(), up = right.cross(-to_eye);
+  const double tan_y = std::tan(0.5 * c.fov_y);
+  const double tan_x = tan_y * aspect * (viewport.right - viewport.left) / (viewport.bottom - viewport.top);
+  const Vec3 centre = framing.centre();
+  double fit = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 p(k & 1 ? framing.hi.x() : framing.lo.x(), k & 2 ? framing.hi.y() : framing.lo.y(),
+                 k & 4 ? framing.hi.z() : framing.lo.z());
+    const Vec3 d = p - centre;
+    fit = std::max({fit, d.dot(to_eye) + std::abs(d.dot(right)) / tan_x, d.dot(to_eye) + std::abs(d.dot(up)) / tan_y});
+  }
+  const double distance = 1.05 * orbit.distance * std::max(fit, 1e-6);
+  c.target = centre;
+  c.eye = centre + distance * to_eye;
+  return c;
+}
+
+std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingSceneScales& scales) {
+  using K = LegendEntry::Kind;
+  std::vector<LegendEntry> entries;
+  if (options.field == WingField::None) entries.push_back({K::Fill, "wing", style::plain_wing, 0, Marker::Disc});
+  const ColourMap wake = ColourMap::diverging(scales.wake);
+  if (options.wake_lines || options.wake_quads) {
+    entries.push_back({K::Line, format("wake circulation -%.3g m^2/s", scales.wake), wake(-scales.wake), style::wake_px,
+                       Marker::Disc});
+    entries.push_back({K::Line, format("wake circulation +%.3g m^2/s", scales.wake), wake(scales.wake), style::wake_px,
+                       Marker::Disc});
+  }
+  if (options.body) entries.push_back({K::Fill, "body", style::body, 0, Marker::Disc});
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<std::string>& wing_field_names() {
+  static const std::vector<std::string> names = {"delta_cp", "circulation", "deflection", "none"};
+  return names;
+}
+
+WingField parse_wing_field(const std::string& name, const std::string& what) {
+  const auto& names = wing_field_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw InputError(what + ": unknown field '" + name + "'; valid fields: " + joined(names));
+  return static_cast<WingField>(it - names.begin());
+}
+
+const std::vector<std::string>& camera_preset_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Preset& p : kPresets) n.emplace_back(p.name);
+    return n;
+  }();
+  return names;
+}
+
+CameraOrbit camera_preset(const std::string& name, const std::string& what) {
+  for (const Preset& p : kPresets)
+    if (name == p.name) return {p.azimuth_deg * kRad, p.elevation_deg * kRad, 1.0};
+  throw InputError(what + ": unknown camera preset '" + name + "'; valid presets: " + joined(camera_preset_names()));
+}
+
+std::vector<double> field_values(const WingSnapshot& wing, WingField field) {
+  switch (field) {
+    case WingField::DeltaCp: return wing.delta_cp;
+    case WingField::Circulation: return wing.circulation;
+    case WingField::Deflection: {
+      const std::size_t corners = static_cast<std::size_t>(wing.n_chord + 1) * (wing.n_span + 1);
+      std::vector<double> mm(corners, 0.0);
+      for (std::size_t k = 0; k < wing.deflection.size() && k < corners; ++k) mm[k] = 1e3 * wing.deflection[k];
+      return mm;
+    }
+    case WingField::None: return {};
+  }
+  return {};
+}
+
+std::string field_title(WingField field) {
+  switch (field) {
+    case WingField::DeltaCp: return "Delta Cp (lower - upper)";
+    case WingField::Circulation: return "circulation (m^2/s)";
+    case WingField::Deflection: return "deflection (mm)";
+    case WingField::None: return "";
+  }
+  return "";
+}
+
+Bounds wing_and_wake_bounds(const AeroSnapshot& snapshot) {
+  Bounds b;
+  for (const WingSnapshot& w : snapshot.wings) {
+    for (const Vec3& p : w.corners) b.add(p);
+    for (const Vec3& p : w.wake_nodes) b.add(p);
+  }
+  return b;
+}
+
+void WingSceneScaler::add(const AeroSnapshot& snapshot) {
+  any_ = true;
+  wake_magnitudes_.clear();
+  for (const WingSnapshot& w : snapshot.wings) {
+    const std::vector<double> v = field_values(w, field_);
+    field_values_.insert(field_values_.end(), v.begin(), v.end());
+    for (double g : w.wake_circulation) wake_magnitudes_.push_back(std::abs(g));
+  }
+  framing_ = wing_and_wake_bounds(snapshot);
+}
+
+WingSceneScales WingSceneScaler::scales() const {
+  if (!any_) throw std::logic_error("WingSceneScaler::scales: no frame added");
+  WingSceneScales s;
+  s.framing = framing_;
+  std::vector<double> field = field_values_, wake = wake_magnitudes_;
+  if (!field.empty()) s.field = {quantile(field, 0.01), quantile(field, 0.99)};
+  if (!wake.empty()) s.wake = quantile(wake, 0.99);
+  if (!(s.wake > 0)) s.wake = 1;
+  return s;
+}
+
+Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales) {
+  if (snapshot.wings.empty()) throw std::invalid_argument("wing_scene: the snapshot has no wings");
+  Scene scene;
+  const ColourMap field_map = ColourMap::for_range(scales.field);
+  const ColourMap wake_map = ColourMap::diverging(scales.wake);
+  for (const WingSnapshot& w : snapshot.wings) add_wing(scene, w, options, field_map);
+  for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
+  if (options.body) add_body(scene, snapshot);
+  add_annotations(scene, snapshot, options);
+
+  if (options.field != WingField::None) scene.colour_bar = field_map.bar(field_title(options.field));
+  else if (options.wake_lines || options.wake_quads) scene.colour_bar = wake_map.bar("wake circulation (m^2/s)");
+  scene.time = snapshot.time;
+  Viewport viewport;
+  if (options.panel) {
+    Panel panel = *options.panel;
+    panel.rows.push_back({"time", format("%.4f s", snapshot.time)});
+    panel.rows.push_back({"step", std::to_string(snapshot.step)});
+    const std::vector<LegendEntry> entries = legend(options, scales);
+    panel.legend.insert(panel.legend.end(), entries.begin(), entries.end());
+    scene.panel = std::move(panel);
+    viewport.right = 0.6;  // the panel takes the rest
+  }
+  scene.camera = orbit_camera(options.camera, scales.framing, options.aspect, viewport);
+  return scene;
+}
+
+}  // namespace flapsim::scene

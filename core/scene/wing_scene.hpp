@@ -1,0 +1,93 @@
+// The flapping wings and their wake at one step, as the frames of `flapsim render` and the paper's Fig. 5
+// draw them: each wing's surface coloured by a field per panel, its panel wireframe, the shed wake lattice
+// as lines (and optionally translucent quads) coloured by wake circulation, axes, the freestream arrow,
+// a slim body at the wing root, a colour bar and a panel.
+//
+// An animation keeps its colour ranges and its camera for every frame (WingSceneScales, from all of
+// them), so colours mean the same throughout and the view does not jump.
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/aero/snapshot.hpp"
+#include "core/scene/colour_map.hpp"
+#include "core/scene/scene.hpp"
+
+namespace flapsim::scene {
+
+enum class WingField { DeltaCp, Circulation, Deflection, None };
+
+// "delta_cp", "circulation", "deflection", "none"; parse throws InputError "<what>: ..." listing them.
+const std::vector<std::string>& wing_field_names();
+WingField parse_wing_field(const std::string& name, const std::string& what);
+
+// Where the camera looks from, about the centre of what it frames: azimuth 0 is from ahead (-x, the way
+// the moth faces), positive towards the right wing (+y); elevation positive from above (+z).
+struct CameraOrbit {
+  double azimuth = 0;    // rad
+  double elevation = 0;  // rad
+  double distance = 1;   // multiple of the distance at which the framed bounds just fill the view
+};
+
+// "iso" (the default: ahead, right and above), "front_underside" (Fig. 5: ahead and below, looking at
+// the wake), "top", "side" (from the right), "front". Throws InputError "<what>: ..." listing them.
+const std::vector<std::string>& camera_preset_names();
+CameraOrbit camera_preset(const std::string& name, const std::string& what);
+
+// What a wing scene draws, Box2D-style: a definition with defaults.
+struct WingSceneOptions {
+  WingField field = WingField::DeltaCp;
+  bool wake_lines = true;
+  bool wake_quads = false;  // translucent, one per wake ring
+  bool wireframe = true;    // panel edges
+  bool axes = true;
+  bool freestream_arrow = true;
+  bool body = true;
+  CameraOrbit camera = {40.0 * M_PI / 180.0, 25.0 * M_PI / 180.0, 1.0};  // = camera_preset("iso")
+  double aspect = 16.0 / 9.0;             // image width / height, to fit the view
+  Vec3 freestream{1, 0, 0};               // V_inf in {i}, m/s: the arrow's direction and label
+  std::optional<Panel> panel;             // title, rows and plot from the caller; time and step rows added
+};
+
+// Colour ranges and the camera's framing of a whole animation.
+struct WingSceneScales {
+  ColourRange field;  // of the options' field, in its display unit (Delta Cp; m^2/s; mm)
+  double wake = 1;    // wake circulation limit, m^2/s: the diverging map spans [-wake, wake]
+  Bounds framing;     // wings and wake of the last frame
+};
+
+// Gathers the scales from the frames of an animation, in order. Ranges are the 1st to 99th percentile
+// of the field over every panel of every frame (the impulsive start's spike would otherwise wash out
+// the rest) and the 99th percentile of |circulation| over the last frame's wake (a shed ring keeps its
+// circulation, so the last wake holds every value shed).
+class WingSceneScaler {
+ public:
+  explicit WingSceneScaler(WingField field) : field_(field) {}
+  void add(const AeroSnapshot& snapshot);
+  WingSceneScales scales() const;  // throws std::logic_error before the first add()
+
+ private:
+  WingField field_;
+  std::vector<double> field_values_;
+  std::vector<double> wake_magnitudes_;  // of the last frame
+  Bounds framing_;
+  bool any_ = false;
+};
+
+// A field's value per panel (n_chord x n_span) or, for the deflection, per corner ((n_chord+1) x (n_span+1)),
+// in its display unit; empty for WingField::None. A rigid wing's deflection is all zeros.
+std::vector<double> field_values(const WingSnapshot& wing, WingField field);
+std::string field_title(WingField field);  // the colour bar's title, with the unit
+
+// Bounds of every wing's corners and wake nodes.
+Bounds wing_and_wake_bounds(const AeroSnapshot& snapshot);
+
+// Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
+// (wake_rows+1) n_span + wake_rows (n_span+1) wake segments (each coloured by the mean circulation of the
+// one or two rings it bounds) and 2 wake_rows n_span wake triangles; then the body, axes and arrow.
+Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales);
+
+}  // namespace flapsim::scene

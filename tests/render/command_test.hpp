@@ -1,0 +1,61 @@
+// Running the built `flapsim` program as a user would, from a scratch directory: exit status, stdout,
+// stderr, and what it left behind.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace flapsim::test_support {
+
+// A scratch directory for one test (removed at the end) and `flapsim <args>` run in it.
+class CommandTest : public ::testing::Test {
+ protected:
+  struct Run {
+    int status = -1;
+    std::string out, err;
+  };
+
+  CommandTest() {
+    std::random_device rd;
+    dir_ = std::filesystem::temp_directory_path() / ("flapsim-command-" + std::to_string(rd()) + std::to_string(rd()));
+    std::filesystem::create_directories(dir_);
+  }
+  ~CommandTest() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+
+  // `flapsim <args>` run in the scratch directory; stdout read through a pipe, stderr through a file.
+  Run flapsim(const std::string& args) const {
+    const std::filesystem::path err_file = dir_.parent_path() / (dir_.filename().string() + ".stderr");
+    const std::string command =
+        "cd '" + dir_.string() + "' && '" FLAPSIM_BINARY "' " + args + " 2>'" + err_file.string() + "'";
+    Run run;
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, pipe)) run.out += buffer;
+    const int raw = pclose(pipe);
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::stringstream err;
+    err << std::ifstream(err_file).rdbuf();
+    run.err = err.str();
+    std::filesystem::remove(err_file);
+    return run;
+  }
+
+  bool empty() const { return std::filesystem::is_empty(dir_); }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace flapsim::test_support
