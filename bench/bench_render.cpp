@@ -49,10 +49,10 @@ void BM_RenderMeshFigure(benchmark::State& state) {
 // Wall-clock time: llvmpipe rasterises on its own threads.
 BENCHMARK(BM_RenderMeshFigure)->Args({640, 360})->Args({1280, 720})->UseRealTime()->Unit(benchmark::kMillisecond);
 
-// The last frame of assets/cases/moth_forced.toml run for three beats (its 6 x 12 lattice, 40 steps a
+// The last frame of assets/cases/manduca_forced.toml run for three beats (its 6 x 12 lattice, 40 steps a
 // beat, free wake), as `flapsim render` draws it; without the overlay: no panel, colour bar, labels, time.
 scene::Scene moth_three_beat_frame(bool overlay) {
-  CaseSpec spec = load_case(asset_path("cases/moth_forced.toml"));
+  CaseSpec spec = load_case(asset_path("cases/manduca_forced.toml"));
   spec.time.steps = 3 * static_cast<int>(std::lround(spec.motion.period() / spec.time.dt)) + 1;
   AeroSolver solver(aero_config(spec, build_case_model(spec)));
   AeroSnapshot snapshot;

@@ -61,7 +61,7 @@ std::vector<std::pair<std::string, std::string>> case_panel_rows(const CaseSpec&
       {"speed", format("%.3g m/s", spec.flow.speed)},
       {"stiffness factor", !st ? "- (rigid)" : st->stiffness_factor ? format("%.3g", *st->stiffness_factor) : "model's"},
       {"wake model", wake_name(spec.wake.model)},
-      {"wing", "forced"},
+      {"wing", !st ? "rigid" : spec.coupling.condition == WingCondition::Free ? "free (elastic)" : "forced"},
   };
 }
 

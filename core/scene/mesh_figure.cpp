@@ -152,7 +152,7 @@ Scene mesh_figure_scene(const WingModel& model, const Lattice& lattice, std::opt
   scene.camera.up = Vec3(-1, 0, 0);  // x (aft) down the image, y (span) to the right
   scene.camera.visible_extent = Vec2(1.08 * all.size().y(), 1.08 * all.size().x() + 0.1 * chord);
   scene.camera.viewport = {0.0, 0.0, 0.56, 1.0};  // the panel takes the rest
-  scene.panel = Panel{"Wing model: " + model.name, mesh_figure_rows(model, lattice, mass_kg), mesh_legend()};
+  scene.panel = Panel{"Wing model: " + model.name, mesh_figure_rows(model, lattice, mass_kg), mesh_legend(), std::nullopt};
   return scene;
 }
 

@@ -121,7 +121,7 @@ TEST_F(Cli, CheckAcceptsEveryShippedCase) {
     EXPECT_NE(r.out.find("planform  "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("time      dt "), std::string::npos) << r.out;
   }
-  EXPECT_GE(cases, 9);  // peer_flap, fixed_rectangle, heave, pitch, flap_table, moth_forced, manduca_{forced,free,nowake}
+  EXPECT_GE(cases, 8);  // peer_flap, fixed_rectangle, heave, pitch, flap_table, manduca_{forced,free,nowake}
 }
 
 TEST_F(Cli, CheckPrintsWhatThePeerCaseDescribes) {

@@ -23,7 +23,7 @@ constexpr int kWidth = 320, kHeight = 180;
 
 // The forced moth with 4 x 6 panels per wing and 16 steps a beat.
 CaseSpec coarse_moth() {
-  CaseSpec spec = load_case(asset_path("cases/moth_forced.toml"));
+  CaseSpec spec = load_case(asset_path("cases/manduca_forced.toml"));
   spec.lattice.n_chord = 4;
   spec.lattice.n_span = 6;
   spec.time.dt = spec.motion.period() / 16;
