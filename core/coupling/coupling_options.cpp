@@ -16,13 +16,13 @@ CouplingOptions parse_coupling_section(const TomlSection& s) {
     o.relaxation = *r;
   }
   o.stop_on_nonconvergence = s.choice_or("on_nonconvergence", {{"continue", false}, {"stop", true}}, false);
-  o.deflection_rate = s.boolean_or("deflection_rate", o.deflection_rate);
   o.response = s.choice_or("structure", {{"quasi_static", StructuralResponse::QuasiStatic}, {"dynamic", StructuralResponse::Dynamic}},
                            o.response);
   if (const auto d = s.optional_number("damping_ratio")) {
     if (!(*d >= 0 && *d < 1)) s.fail("damping_ratio", "expected a ratio in [0, 1), got " + format_number(*d));
     o.damping_ratio = *d;
   }
+  o.deflection_rate = s.boolean_or("deflection_rate", o.response == StructuralResponse::Dynamic);
   s.reject_unknown_keys();
   return o;
 }

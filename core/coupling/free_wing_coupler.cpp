@@ -38,7 +38,7 @@ CouplingStepReport FreeWingCoupler::iterate(AeroSolver& solver) {
   Eigen::VectorXd previous_residual;
   double omega = options_.relaxation;
   for (int k = 1; k <= options_.max_iterations; ++k) {
-    wing_.shape(q_, options_.deflection_rate ? Eigen::VectorXd((q_ - q_prev_) / dt_) : zero_rate_, shapes_.front());
+    wing_.shape(q_, options_.deflection_rate ? deflection_rate() : zero_rate_, shapes_.front());
     const AeroSolution& s = solver.solve(shapes_);
     const WingSolution& right = s.wings.front();
     report.iterations = k;
@@ -70,6 +70,10 @@ CouplingStepReport FreeWingCoupler::iterate(AeroSolver& solver) {
   if (!report.converged && options_.stop_on_nonconvergence)
     throw NumericalError(describe_nonconvergence(report, t, options_));
   return report;
+}
+
+Eigen::VectorXd FreeWingCoupler::deflection_rate() const {
+  return dynamics_ ? dynamics_->rate(state_, q_) : Eigen::VectorXd((q_ - q_prev_) / dt_);
 }
 
 void FreeWingCoupler::accept() {

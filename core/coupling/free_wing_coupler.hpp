@@ -42,6 +42,10 @@ class FreeWingCoupler {
   const Eigen::VectorXd& deflection() const { return q_; }  // of the last iterate, (n_dof)
 
  private:
+  // dq/dt of the current iterate: the structure's own rate rule (Newmark) when dynamic, else a backward
+  // difference.
+  Eigen::VectorXd deflection_rate() const;
+
   CouplingOptions options_;
   FlexibleWing wing_;
   double dt_;

@@ -27,11 +27,15 @@ Eigen::VectorXd NewmarkStepper::solve(const Eigen::VectorXd& load, const Newmark
   return effective_.solve(load + model_.M * inertia + model_.K * damping);
 }
 
+Eigen::VectorXd NewmarkStepper::rate(const NewmarkState& s, const Eigen::VectorXd& q_next) const {
+  return (2 / dt_) * (q_next - s.q) - s.v;
+}
+
 NewmarkState NewmarkStepper::advance(const NewmarkState& s, const Eigen::VectorXd& q_next) const {
   NewmarkState n;
   n.q = q_next;
   n.a = (4 / (dt_ * dt_)) * (q_next - s.q) - (4 / dt_) * s.v - s.a;
-  n.v = s.v + 0.5 * dt_ * (s.a + n.a);
+  n.v = rate(s, q_next);  // = v + dt (a + a_next) / 2
   return n;
 }
 

@@ -24,6 +24,8 @@ class NewmarkStepper {
   NewmarkState rest() const;  // q = v = a = 0
   // The deflection at t_(n+1) under the load f_(n+1), from the state at t_n.
   Eigen::VectorXd solve(const Eigen::VectorXd& load, const NewmarkState& state) const;
+  // The rate at t_(n+1) that the rule gives a deflection q_next: 2 (q_next - q) / dt - v.
+  Eigen::VectorXd rate(const NewmarkState& state, const Eigen::VectorXd& q_next) const;
   // The state at t_(n+1) once its deflection is known.
   NewmarkState advance(const NewmarkState& state, const Eigen::VectorXd& q_next) const;
 

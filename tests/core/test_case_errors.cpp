@@ -174,6 +174,20 @@ TEST(CaseErrors, CouplingKeys) {
             "/cases/bad.toml:22: [coupling] damping_ratio: expected a ratio in [0, 1), got 1.2");
 }
 
+// docs/case-format.md, [coupling]: the defaults, and the deflection rate on by default for a dynamic structure.
+TEST(CaseErrors, CouplingDefaults) {
+  const CouplingOptions none = parse_case(coupled(""), "/cases/good.toml").coupling;
+  EXPECT_EQ(none.condition, WingCondition::Forced);
+  EXPECT_EQ(none.response, StructuralResponse::QuasiStatic);
+  EXPECT_FALSE(none.deflection_rate);
+  EXPECT_DOUBLE_EQ(none.tolerance, 0.01);
+  EXPECT_EQ(none.max_iterations, 30);
+  const CouplingOptions dynamic = parse_case(coupled("structure = \"dynamic\""), "/cases/good.toml").coupling;
+  EXPECT_TRUE(dynamic.deflection_rate);
+  EXPECT_DOUBLE_EQ(dynamic.damping_ratio, 0.02);
+  EXPECT_FALSE(parse_case(coupled("structure = \"dynamic\"\ndeflection_rate = false"), "/cases/good.toml").coupling.deflection_rate);
+}
+
 TEST(CaseErrors, FreeWingNeedsARootDrive) {
   EXPECT_EQ(error_of(coupled("wing = \"free\"")),
             "/cases/bad.toml:22: [coupling] wing: a free wing is driven at the root: [motion] kind must be \"root_angles\"");
