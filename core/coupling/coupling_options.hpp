@@ -25,11 +25,11 @@ struct CouplingOptions {
   // aerodynamic loads depend strongly on the deflection (a light or soft wing).
   double relaxation = 0.5;
   bool stop_on_nonconvergence = false;  // false: continue, the step counted in the summary's warnings
-  // Whether the lattice's boundary condition sees the deflection rate (the aerodynamic damping of the
-  // deflection). Smith's Eqs. (10)-(11) take the deformation rates as zero, and a quasi-static structure,
-  // which has no rate of its own (a backward difference stands in), converges badly with it; a dynamic
-  // structure has its Newmark rate, and without it the unsteady loads drive its deflection unopposed
-  // as dt shrinks (docs/moth.md). The section's default: on for a dynamic structure, off otherwise.
+  // Whether the lattice's boundary condition sees the deflection rate (the air's damping of the
+  // deflection). Smith's Eqs. (10)-(11) take the deformation rates as zero; a quasi-static structure has
+  // no rate of its own (a backward difference stands in). A dynamic structure has its Newmark rate, and
+  // without it the unsteady loads drive the deflection unopposed as dt shrinks (docs/moth.md). The
+  // section's default: on for a dynamic structure, off otherwise.
   bool deflection_rate = false;
   StructuralResponse response = StructuralResponse::QuasiStatic;
   double damping_ratio = 0.02;  // dynamic: of the first mode, by stiffness-proportional damping
