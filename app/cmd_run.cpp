@@ -1,6 +1,6 @@
 // `flapsim run CASE.toml -o DIR`: validates the case fully, then runs it through the solver into DIR:
-// forces.csv, snapshots.bin, summary.json (docs/outputs.md). A bad case exits 2 and creates no DIR; a
-// numerical failure exits 3 with every step before it kept in DIR.
+// forces.csv, snapshots.bin, summary.json and, with --vtk, the ParaView files vtk/ (docs/outputs.md). A bad
+// case exits 2 and creates no DIR; a numerical failure exits 3 with every step before it kept in DIR.
 #include <omp.h>
 
 #include <cstdio>
@@ -9,6 +9,8 @@
 #include "app/commands.hpp"
 #include "app/progress.hpp"
 #include "core/case/case_run.hpp"
+#include "core/common/errors.hpp"
+#include "core/output/vtk_export.hpp"
 
 namespace flapsim::app {
 namespace {
@@ -20,10 +22,13 @@ struct RunArgs {
   int threads = 0;      // 0: every core (OpenMP's default)
   int steps = 0;        // 0: the case's
   bool snapshots = true;
+  bool vtk = false;     // convert snapshots.bin into vtk/ after the run
   int fault_step = -1;
 };
 
 int run(const RunArgs& args) {
+  if (args.vtk && !args.snapshots)
+    throw InputError("--vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off");
   CaseSpec spec = load_case(args.case_file);
   if (args.steps > 0) spec.time.steps = args.steps;
   CaseRun case_run(std::move(spec));  // everything validated here, before any output exists
@@ -39,6 +44,11 @@ int run(const RunArgs& args) {
   options.fault_step = args.fault_step;
   const RunSummary summary = case_run.run(out, options);
   bar.finish();
+  if (args.vtk) {
+    write_vtk_series(out.file("snapshots.bin"), out);
+    if (!case_run.spec().wing.model.empty())
+      write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"));
+  }
   out.commit();
 
   if (summary.status != "ok") {
@@ -63,6 +73,7 @@ void register_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--threads", args.threads, "OpenMP threads (default: every core)")->check(CLI::PositiveNumber);
   cmd->add_option("--steps", args.steps, "Run this many steps instead of the case's")->check(CLI::PositiveNumber);
   cmd->add_flag("!--no-snapshots", args.snapshots, "Do not write snapshots.bin");
+  cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
   cmd->add_option("--fault-step", args.fault_step)->group("");
   cmd->callback([&action] { action = [] { return run(args); }; });

@@ -1,10 +1,11 @@
 # flapsim_render: offscreen OpenGL 3.3 (OSMesa or EGL, both opened with dlopen at run time, so only their
-# headers are needed here), the scene painter, Dear ImGui overlays and PNG output.
+# headers are needed here), the scene painter, Dear ImGui overlays, PNG output and H.264/MP4 video (FFmpeg).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # 1.86: libimgui.a, which needs -lstb
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # also read by tests/render
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)  # also tests/render
 find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
 
 # Dear ImGui's OpenGL 3 backend ships as source in Debian's libimgui-dev; it is compiled unmodified, with
@@ -22,4 +23,5 @@ add_library(flapsim_render STATIC ${FLAPSIM_RENDER_SOURCES} ${IMGUI_OPENGL3_BACK
 target_include_directories(flapsim_render PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${IMGUI_BACKENDS_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR}
                                    ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
-target_link_libraries(flapsim_render PUBLIC flapsim_core PRIVATE PkgConfig::IMGUI PkgConfig::STB ${CMAKE_DL_LIBS})
+target_link_libraries(flapsim_render PUBLIC flapsim_core PRIVATE PkgConfig::IMGUI PkgConfig::STB PkgConfig::LIBAV
+                                                             ${CMAKE_DL_LIBS})

@@ -295,4 +295,24 @@ TEST_F(Cli, NumericalFailureExitsThreeAndKeepsTheStepsBeforeIt) {
   expect_no_output_besides({"tiny.toml", "failed"});  // committed, no staging directory left
 }
 
+TEST_F(Cli, RunVtkWritesAFramePerStepWithTheRun) {
+  const fs::path case_file = write("tiny.toml", kTiny), out = dir() / "vtk_run";
+  const Result r = flapsim("run '" + case_file.string() + "' -q --steps 4 --vtk -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file : {"run.pvd", "frame_00000.vtp", "frame_00003.vtp", "wake_00003.vtp"})
+    EXPECT_TRUE(fs::exists(out / "vtk" / file)) << file;
+  EXPECT_FALSE(fs::exists(out / "vtk" / "frame_00004.vtp"));
+  EXPECT_FALSE(fs::exists(out / "vtk" / "structure.vtp"));  // a rectangle has no structural model
+  const std::string pvd = read_all(out / "vtk" / "run.pvd");
+  EXPECT_EQ(std::count(pvd.begin(), pvd.end(), '\n'), 5 + 2 * 4) << pvd;  // 5 lines of XML around 2 per step
+}
+
+TEST_F(Cli, RunVtkWithoutSnapshotsExitsTwoBeforeAnyWork) {
+  const fs::path case_file = write("tiny.toml", kTiny);
+  const Result r = flapsim("run '" + case_file.string() + "' --vtk --no-snapshots -o '" + (dir() / "x").string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "flapsim: error: --vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off\n");
+  expect_no_output_besides({"tiny.toml"});
+}
+
 }  // namespace

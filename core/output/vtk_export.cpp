@@ -1,0 +1,110 @@
+#include "core/output/vtk_export.hpp"
+
+#include <cstdio>
+
+#include "core/common/errors.hpp"
+#include "core/output/aero_frames.hpp"
+#include "core/output/snapshot_file.hpp"
+
+namespace flapsim {
+namespace {
+
+// Appends the quads of a (rows x cols) lattice whose corner (i, j) is point first + i (cols + 1) + j.
+void add_lattice_quads(PolyData& data, int first, int rows, int cols) {
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      const int a = first + i * (cols + 1) + j, b = a + cols + 1;
+      data.polys.push_back({a, b, b + 1, a + 1});
+    }
+}
+
+void append(std::vector<double>& to, const std::vector<double>& values) { to.insert(to.end(), values.begin(), values.end()); }
+
+std::string step_number(int step) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%05d", step);
+  return text;
+}
+
+}  // namespace
+
+PolyData wing_surfaces(const AeroSnapshot& snapshot) {
+  PolyData data;
+  VtpArray delta_cp{"delta_cp"}, circulation{"circulation"}, wing{"wing", 1, true};
+  for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
+    const WingSnapshot& w = snapshot.wings[k];
+    add_lattice_quads(data, static_cast<int>(data.points.size()), w.n_chord, w.n_span);
+    data.points.insert(data.points.end(), w.corners.begin(), w.corners.end());
+    append(delta_cp.values, w.delta_cp);
+    append(circulation.values, w.circulation);
+    wing.values.insert(wing.values.end(), w.circulation.size(), double(k));
+  }
+  data.cell_data = {std::move(delta_cp), std::move(circulation), std::move(wing)};
+  return data;
+}
+
+PolyData wake_lattices(const AeroSnapshot& snapshot) {
+  PolyData data;
+  VtpArray circulation{"circulation"}, wing{"wing", 1, true}, row{"wake_row", 1, true};
+  for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
+    const WingSnapshot& w = snapshot.wings[k];
+    add_lattice_quads(data, static_cast<int>(data.points.size()), w.wake_rows, w.n_span);
+    data.points.insert(data.points.end(), w.wake_nodes.begin(), w.wake_nodes.end());
+    append(circulation.values, w.wake_circulation);
+    wing.values.insert(wing.values.end(), w.wake_circulation.size(), double(k));
+    for (int i = 0; i < w.wake_rows; ++i) row.values.insert(row.values.end(), w.n_span, double(i));
+  }
+  data.cell_data = {std::move(circulation), std::move(wing), std::move(row)};
+  return data;
+}
+
+PolyData structure_mesh(const WingModel& model) {
+  PolyData data;
+  VtpArray section{"section", 1, true}, element_id{"element_id", 1, true}, clamped{"clamped", 1, true};
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    data.points.emplace_back(model.nodes[n].xy.x(), model.nodes[n].xy.y(), 0.0);
+    data.verts.push_back(static_cast<int>(n));
+    clamped.values.push_back(model.nodes[n].clamped);
+  }
+  // VTK's cell order: the vertices, then the lines (beams), then the polygons (skin).
+  section.values.assign(model.nodes.size(), -1);
+  element_id.values.assign(model.nodes.size(), -1);
+  for (const bool beams : {true, false})
+    for (const StructElement& e : model.elements) {
+      if (e.is_beam() != beams) continue;
+      if (beams)
+        data.lines.push_back({e.nodes[0], e.nodes[1]});
+      else
+        data.polys.emplace_back(e.nodes.begin(), e.nodes.begin() + e.node_count());
+      section.values.push_back(e.section);
+      element_id.values.push_back(e.id);
+    }
+  clamped.values.resize(data.cells(), 0);
+  data.cell_data = {std::move(section), std::move(element_id), std::move(clamped)};
+  return data;
+}
+
+int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& out) {
+  const SnapshotReader reader(snapshots_bin);
+  if (reader.frames() == 0) throw InputError(snapshots_bin.string(), 0, "holds no complete frame to export");
+  std::vector<PvdEntry> entries;
+  for (std::size_t f = 0; f < reader.frames(); ++f) {
+    const AeroSnapshot snapshot = aero_snapshot(reader.frame(f), reader.metadata());
+    const std::string number = step_number(snapshot.step);
+    write_vtp(wing_surfaces(snapshot), out.file("vtk/frame_" + number + ".vtp"));
+    write_vtp(wake_lattices(snapshot), out.file("vtk/wake_" + number + ".vtp"));
+    entries.push_back({snapshot.time, 0, "frame_" + number + ".vtp"});
+    entries.push_back({snapshot.time, 1, "wake_" + number + ".vtp"});
+  }
+  write_pvd(entries, out.file("vtk/run.pvd"));
+  return static_cast<int>(reader.frames());
+}
+
+int export_run_vtk(const std::filesystem::path& run_dir) {
+  StagedOutput out(run_dir);
+  const int frames = write_vtk_series(run_dir / "snapshots.bin", out);
+  out.commit();
+  return frames;
+}
+
+}  // namespace flapsim

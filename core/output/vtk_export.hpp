@@ -1,0 +1,34 @@
+// A run as ParaView files (VTK XML, core/output/vtp_file.hpp), in DIR/vtk/ (docs/outputs.md, "vtk/"):
+//   frame_NNNNN.vtp  every wing's lattice at step NNNNN (quads; cell data delta_cp, circulation, wing)
+//   wake_NNNNN.vtp   every wing's wake lattice (quads; cell data circulation, wing, wake_row)
+//   run.pvd          the time index: both files of each step, parts 0 and 1, at its time t
+//   structure.vtp    the structural wing model at rest in wing axes {a}, when the case has one
+// Positions in {i}, m (structure: {a}). Quads go (i, j), (i+1, j), (i+1, j+1), (i, j+1) over the lattice
+// rows i (chordwise, aft) and columns j (spanwise, from the root): their normal is +z_a on the right wing
+// (dorsal), and the mirror image's is reversed by the reflection.
+#pragma once
+
+#include <filesystem>
+
+#include "core/aero/snapshot.hpp"
+#include "core/io/staged_output.hpp"
+#include "core/model/wing_model.hpp"
+#include "core/output/vtp_file.hpp"
+
+namespace flapsim {
+
+PolyData wing_surfaces(const AeroSnapshot& snapshot);
+PolyData wake_lattices(const AeroSnapshot& snapshot);
+// Nodes as vertices (cell data clamped), beams as lines and skin elements as polygons (cell data section:
+// the element's beam or skin section index, element_id: its id in the files).
+PolyData structure_mesh(const WingModel& model);
+
+// Writes vtk/frame_*.vtp, vtk/wake_*.vtp and vtk/run.pvd of every frame of `snapshots_bin` into `out`
+// (not committed) and returns the number of frames. Throws InputError naming the file if it is not a
+// snapshot file or holds no complete frame.
+int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& out);
+
+// Converts RUN_DIR/snapshots.bin into RUN_DIR/vtk/, all files or none; returns the number of frames.
+int export_run_vtk(const std::filesystem::path& run_dir);
+
+}  // namespace flapsim

@@ -1,0 +1,238 @@
+// VTK export (core/output/vtk_export.hpp, vtp_file.hpp): the files are parsed back as ParaView would read
+// them (Kitware, "VTK File Formats": Piece counts, DataArray contents, connectivity and offsets), for a
+// hand-made snapshot with known values and for a small case run converted from its snapshots.bin.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/case/case_run.hpp"
+#include "core/output/aero_frames.hpp"
+#include "core/output/vtk_export.hpp"
+#include "tests/core/test_case_files.hpp"
+#include "tests/support/handmade_wing_model.hpp"
+
+namespace flapsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The integer attribute `name` of the file's Piece element.
+int piece_count(const std::string& xml, const std::string& name) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(xml, m, std::regex("<Piece[^>]* " + name + "=\"([0-9]+)\""))) << name;
+  return m.empty() ? -1 : std::stoi(m[1]);
+}
+
+// The numbers of the DataArray named `name` inside element `parent` (Points has an unnamed array: "").
+std::vector<double> data_array(const std::string& xml, const std::string& parent, const std::string& name) {
+  auto block_start = xml.find("<" + parent + ">");
+  if (block_start == std::string::npos) block_start = xml.find("<" + parent + " ");  // with attributes
+  const auto block_end = xml.find("</" + parent + ">");
+  EXPECT_NE(block_start, std::string::npos) << parent;
+  if (block_start == std::string::npos) return {};
+  const std::string block = xml.substr(block_start, block_end - block_start);
+  const std::regex array(name.empty() ? "<DataArray[^>]*>([^<]*)</DataArray>"
+                                      : "<DataArray[^>]* Name=\"" + name + "\"[^>]*>([^<]*)</DataArray>");
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(block, m, array)) << parent << " " << name;
+  std::vector<double> values;
+  if (m.empty()) return values;
+  std::istringstream numbers(m[1].str());
+  for (double v; numbers >> v;) values.push_back(v);
+  return values;
+}
+
+// A flat 2 x 3 right wing in the plane z = 0.01 (corner (i, j) at x = 0.1 i, y = 0.2 j) with a 2-row wake,
+// and its mirror image.
+AeroSnapshot flat_pair() {
+  AeroSnapshot s;
+  s.time = 0.25;
+  s.step = 7;
+  for (const bool image : {false, true}) {
+    WingSnapshot w;
+    w.name = image ? "left" : "right";
+    w.image = image;
+    w.n_chord = 2, w.n_span = 3, w.wake_rows = 2;
+    const double side = image ? -1 : 1;
+    for (int i = 0; i <= 2; ++i)
+      for (int j = 0; j <= 3; ++j) w.corners.emplace_back(0.1 * i, side * 0.2 * j, 0.01);
+    for (int p = 0; p < 6; ++p) {
+      w.circulation.push_back(0.5 + 0.25 * p);
+      w.delta_cp.push_back(image ? -1.5 * p : 1.5 * p);
+    }
+    for (int i = 0; i <= 2; ++i)
+      for (int j = 0; j <= 3; ++j) w.wake_nodes.emplace_back(0.2 + 0.05 * i, side * 0.2 * j, 0.0);
+    for (int p = 0; p < 6; ++p) w.wake_circulation.push_back(-0.125 * p);
+    s.wings.push_back(w);
+  }
+  return s;
+}
+
+TEST(VtkExport, WingSurfacesHoldEveryPanelWithItsFields) {
+  testing::ScratchDir dir;
+  write_vtp(wing_surfaces(flat_pair()), dir.path() / "wings.vtp");
+  const std::string xml = read_text(dir.path() / "wings.vtp");
+  EXPECT_EQ(piece_count(xml, "NumberOfPoints"), 2 * 12);
+  EXPECT_EQ(piece_count(xml, "NumberOfPolys"), 2 * 6);
+  EXPECT_EQ(piece_count(xml, "NumberOfLines"), 0);
+
+  const std::vector<double> delta_cp = data_array(xml, "CellData", "delta_cp");
+  ASSERT_EQ(delta_cp.size(), 12u);
+  EXPECT_EQ(delta_cp[5], 7.5);    // right wing, panel 5
+  EXPECT_EQ(delta_cp[11], -7.5);  // its image
+  const std::vector<double> circulation = data_array(xml, "CellData", "circulation");
+  ASSERT_EQ(circulation.size(), 12u);
+  EXPECT_EQ(circulation[3], 1.25);
+  const std::vector<double> wing = data_array(xml, "CellData", "wing");
+  EXPECT_EQ(wing, (std::vector<double>{0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1}));
+
+  const std::vector<double> points = data_array(xml, "Points", "");
+  ASSERT_EQ(points.size(), 24u * 3);
+  EXPECT_EQ(points[3 * 23 + 1], -0.2 * 3);  // the image's last corner, trailing edge tip: doubles read back exactly
+
+  const std::vector<double> connectivity = data_array(xml, "Polys", "connectivity");
+  const std::vector<double> offsets = data_array(xml, "Polys", "offsets");
+  ASSERT_EQ(connectivity.size(), 12u * 4);
+  ASSERT_EQ(offsets.size(), 12u);
+  EXPECT_EQ(offsets.back(), 48);
+  // Panel (0, 0) of the right wing: corners (0,0), (1,0), (1,1), (0,1) of the 3 x 4 corner grid; the image's
+  // first panel starts at point 12.
+  EXPECT_EQ(std::vector<double>(connectivity.begin(), connectivity.begin() + 4), (std::vector<double>{0, 4, 5, 1}));
+  EXPECT_EQ(connectivity[24], 12);
+  // Counter-clockwise about +z on the right wing (the dorsal side), as vtk_export.hpp states.
+  auto corner = [&](int n) { return Vec3(points[3 * n], points[3 * n + 1], points[3 * n + 2]); };
+  const Vec3 normal = (corner(4) - corner(0)).cross(corner(5) - corner(0));
+  EXPECT_GT(normal.z(), 0);
+}
+
+TEST(VtkExport, WakeLatticesHoldEveryRowWithItsAge) {
+  testing::ScratchDir dir;
+  write_vtp(wake_lattices(flat_pair()), dir.path() / "wake.vtp");
+  const std::string xml = read_text(dir.path() / "wake.vtp");
+  EXPECT_EQ(piece_count(xml, "NumberOfPoints"), 2 * 12);
+  EXPECT_EQ(piece_count(xml, "NumberOfPolys"), 2 * 6);
+  const std::vector<double> circulation = data_array(xml, "CellData", "circulation");
+  ASSERT_EQ(circulation.size(), 12u);
+  EXPECT_EQ(circulation[5], -0.625);
+  EXPECT_EQ(data_array(xml, "CellData", "wake_row"), (std::vector<double>{0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 1}));
+}
+
+TEST(VtkExport, AWakeOfNoRowsIsAnEmptyPiece) {
+  AeroSnapshot s = flat_pair();
+  for (WingSnapshot& w : s.wings) {
+    w.wake_rows = 0;
+    w.wake_nodes.resize(4);
+    w.wake_circulation.clear();
+  }
+  testing::ScratchDir dir;
+  write_vtp(wake_lattices(s), dir.path() / "wake.vtp");
+  const std::string xml = read_text(dir.path() / "wake.vtp");
+  EXPECT_EQ(piece_count(xml, "NumberOfPoints"), 8);  // the shed rows only
+  EXPECT_EQ(piece_count(xml, "NumberOfPolys"), 0);
+}
+
+TEST(VtkExport, StructureHoldsNodesBeamsAndSkin) {
+  using C = test_support::HandmadeWingCounts;
+  testing::ScratchDir dir;
+  write_vtp(structure_mesh(test_support::handmade_wing_model()), dir.path() / "structure.vtp");
+  const std::string xml = read_text(dir.path() / "structure.vtp");
+  EXPECT_EQ(piece_count(xml, "NumberOfPoints"), C::nodes);
+  EXPECT_EQ(piece_count(xml, "NumberOfVerts"), C::nodes);
+  EXPECT_EQ(piece_count(xml, "NumberOfLines"), C::beams);
+  EXPECT_EQ(piece_count(xml, "NumberOfPolys"), C::quads + C::triangles);
+  const std::vector<double> clamped = data_array(xml, "CellData", "clamped");
+  ASSERT_EQ(clamped.size(), std::size_t(C::nodes + C::beams + C::quads + C::triangles));
+  EXPECT_EQ(std::count(clamped.begin(), clamped.end(), 1.0), C::clamped);
+  EXPECT_EQ(data_array(xml, "Polys", "offsets").back(), 4 * C::quads + 3 * C::triangles);
+}
+
+TEST(VtkExport, ArraysOfTheWrongLengthAreRefused) {
+  AeroSnapshot s = flat_pair();
+  s.wings[1].delta_cp.pop_back();
+  testing::ScratchDir dir;
+  EXPECT_THROW(write_vtp(wing_surfaces(s), dir.path() / "bad.vtp"), std::invalid_argument);
+}
+
+// A small fixed case: a rectangular pair, 3 x 4 panels, prescribed wake, 5 steps.
+const char* kCase = R"(
+name = "vtk"
+[flow]
+speed = 4.0
+alpha_deg = 5.0
+[wing]
+span = 0.6
+chord = 0.1
+symmetric = true
+[lattice]
+chordwise = 3
+spanwise = 4
+[wake]
+model = "prescribed"
+[time]
+dt = 0.002
+steps = 5
+)";
+
+TEST(VtkExport, ARunBecomesAFramePerStepAndATimeIndex) {
+  testing::ScratchDir dir;
+  const fs::path run_dir = dir.path() / "run";
+  {
+    CaseRun run(parse_case(kCase, (dir.path() / "vtk.toml").string()));
+    StagedOutput out(run_dir);
+    ASSERT_EQ(run.run(out, {}).status, "ok");
+    out.commit();
+  }
+  EXPECT_EQ(export_run_vtk(run_dir), 5);
+
+  const std::string pvd = read_text(run_dir / "vtk" / "run.pvd");
+  const std::regex dataset("<DataSet timestep=\"([^\"]+)\" group=\"\" part=\"([01])\" file=\"([^\"]+)\"/>");
+  std::vector<double> times;
+  int entries = 0;
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it, ++entries) {
+    const int step = entries / 2;
+    const std::string number = std::string(4, '0') + std::to_string(step);
+    EXPECT_EQ((*it)[3].str(), ((*it)[2] == "0" ? "frame_" : "wake_") + number + ".vtp");
+    EXPECT_TRUE(fs::exists(run_dir / "vtk" / (*it)[3].str())) << (*it)[3];
+    if ((*it)[2] == "0") times.push_back(std::stod((*it)[1]));
+  }
+  EXPECT_EQ(entries, 10);
+  ASSERT_EQ(times.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(times[k], 0.002 * k, 1e-15);  // t = step dt
+
+  // Step 3: the wing pair's 2 x (4 x 5) corners and 2 x 12 panels, and the three rows shed so far.
+  const SnapshotReader reader(run_dir / "snapshots.bin");
+  const AeroSnapshot step3 = aero_snapshot(reader.frame(3), reader.metadata());
+  const std::string wings = read_text(run_dir / "vtk" / "frame_00003.vtp");
+  EXPECT_EQ(piece_count(wings, "NumberOfPoints"), 2 * 20);
+  EXPECT_EQ(piece_count(wings, "NumberOfPolys"), 2 * 12);
+  const std::vector<double> circulation = data_array(wings, "CellData", "circulation");
+  ASSERT_EQ(circulation.size(), 24u);
+  EXPECT_NE(circulation[0], 0.0);
+  EXPECT_FLOAT_EQ(circulation[0], step3.wings[0].circulation[0]);
+  EXPECT_FLOAT_EQ(circulation[23], step3.wings[1].circulation[11]);
+  const std::string wake = read_text(run_dir / "vtk" / "wake_00003.vtp");
+  EXPECT_EQ(step3.wings[0].wake_rows, 3);
+  EXPECT_EQ(piece_count(wake, "NumberOfPolys"), 2 * 3 * 4);
+  EXPECT_EQ(piece_count(wake, "NumberOfPoints"), 2 * 4 * 5);
+}
+
+TEST(VtkExport, ARunDirectoryWithoutSnapshotsIsAnInputErrorAndWritesNothing) {
+  testing::ScratchDir dir;
+  fs::create_directories(dir.path() / "run");
+  const std::string message = testing::input_error([&] { export_run_vtk(dir.path() / "run"); });
+  EXPECT_NE(message.find("snapshots.bin"), std::string::npos) << message;
+  EXPECT_TRUE(fs::is_empty(dir.path() / "run"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);  // no staging left
+}
+
+}  // namespace
+}  // namespace flapsim
