@@ -57,7 +57,7 @@ void BM_EncodeMp4(benchmark::State& state) {
   std::filesystem::remove(file);
 }
 
-// Arguments: preset (0 ultrafast, 1 veryfast, 2 medium, the default), encoder threads.
+// Arguments: preset (0 ultrafast, 1 veryfast: the default, 2 medium: x264's default), encoder threads.
 BENCHMARK(BM_EncodeMp4)
     ->ArgsProduct({{0, 1, 2}, {1, 2}})
     ->ArgNames({"preset", "threads"})

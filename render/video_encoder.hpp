@@ -35,7 +35,7 @@ class VideoUnavailable : public std::runtime_error {
 
 struct VideoOptions {
   int crf = 18;                   // libx264 constant rate factor, 0 (lossless) .. 51; 18 is visually lossless
-  std::string preset = "medium";  // libx264 speed/size trade-off, "ultrafast" .. "veryslow"
+  std::string preset = "veryfast";  // libx264 speed/size trade-off, "ultrafast" .. "veryslow" (docs/performance.md)
   int threads = 1;                // encoder threads; the bytes depend on it, so it is fixed, not "every core"
 };
 
