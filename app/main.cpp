@@ -4,6 +4,7 @@
 
 #include "app/commands.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/stop_request.hpp"
 
 int main(int argc, char** argv) {
   using namespace flapsim::app;
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const flapsim::InputError& e) {
     std::fprintf(stderr, "flapsim: error: %s\n", e.what());
     return kExitInputError;
+  } catch (const flapsim::Interrupted& e) {
+    std::fprintf(stderr, "flapsim: %s\n", e.what());
+    return 128 + e.signal();  // the shell's convention for a process ended by a signal
   } catch (const flapsim::NumericalError& e) {
     std::fprintf(stderr, "flapsim: numerical error: %s\n", e.what());
     return kExitNumericalError;

@@ -6,7 +6,7 @@
 // unwinding the stack) removes the partial file, so an interrupted run leaves a playable file or none.
 //
 // Stopping on Ctrl-C: the encoder installs no signal handler. A caller that renders many frames holds a
-// StopRequest (render/stop_request.hpp) and checks it between frames; when it is set it either throws
+// StopRequest (core/common/stop_request.hpp) and checks it between frames; when it is set it either throws
 // (the encoder's destructor removes the partial: no file) or calls finish() (a playable file with the
 // frames so far). `flapsim render --video` throws.
 //

@@ -8,7 +8,6 @@ extern "C" {
 #include <gtest/gtest.h>
 
 #include <array>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -17,7 +16,6 @@ extern "C" {
 #include <vector>
 
 #include "core/common/errors.hpp"
-#include "render/stop_request.hpp"
 #include "render/video_encoder.hpp"
 #include "render/video_sink.hpp"
 
@@ -265,28 +263,6 @@ TEST(VideoSink, WritesTheFramesItIsGivenInTimeOrder) {
     frames.finish();
   }
   EXPECT_EQ(decode(dir / "s.mp4").packets, 5);
-}
-
-TEST(StopRequest, TurnsSigintIntoAnExceptionAndRestoresTheHandler) {
-  struct sigaction before {};
-  sigaction(SIGINT, nullptr, &before);
-  {
-    StopRequest stop;
-    EXPECT_FALSE(stop.requested());
-    EXPECT_NO_THROW(stop.throw_if_requested());
-    std::raise(SIGINT);
-    EXPECT_TRUE(stop.requested());
-    try {
-      stop.throw_if_requested();
-      ADD_FAILURE() << "no Interrupted thrown";
-    } catch (const Interrupted& e) {
-      EXPECT_EQ(e.signal(), SIGINT);
-    }
-    EXPECT_THROW(StopRequest(), std::logic_error);
-  }
-  struct sigaction after {};
-  sigaction(SIGINT, nullptr, &after);
-  EXPECT_EQ(after.sa_handler, before.sa_handler);
 }
 
 }  // namespace

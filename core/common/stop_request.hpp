@@ -1,4 +1,4 @@
-// Ctrl-C for long headless loops (`flapsim render --video`): while a StopRequest exists, SIGINT and SIGTERM
+// Ctrl-C for long headless loops (`flapsim render --video`, figure sets): while a StopRequest exists, SIGINT and SIGTERM
 // set a flag instead of ending the process, and the loop polls it between frames. Stopping then unwinds
 // normally, so destructors run: a VideoEncoder without finish() removes its partial file and a
 // StagedOutput without commit() its staging directory. The handlers are installed with SA_RESETHAND: a
@@ -8,9 +8,9 @@
 #include <csignal>
 #include <stdexcept>
 
-namespace flapsim::render {
+namespace flapsim {
 
-// Thrown by StopRequest::throw_if_requested(); a command should exit with 128 + signal() (130 for Ctrl-C).
+// Thrown by StopRequest::throw_if_requested(); app/main.cpp exits with 128 + signal() (130 for Ctrl-C).
 class Interrupted : public std::runtime_error {
  public:
   explicit Interrupted(int signal);
@@ -35,4 +35,4 @@ class StopRequest {
   struct sigaction previous_interrupt_ {}, previous_terminate_ {};
 };
 
-}  // namespace flapsim::render
+}  // namespace flapsim

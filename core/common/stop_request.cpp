@@ -1,8 +1,8 @@
-#include "render/stop_request.hpp"
+#include "core/common/stop_request.hpp"
 
 #include <string>
 
-namespace flapsim::render {
+namespace flapsim {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;  // the signal that arrived, 0 if none
@@ -40,4 +40,4 @@ void StopRequest::throw_if_requested() const {
   if (g_signal != 0) throw Interrupted(g_signal);
 }
 
-}  // namespace flapsim::render
+}  // namespace flapsim
