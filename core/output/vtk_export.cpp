@@ -30,7 +30,8 @@ std::string step_number(int step) {
 
 PolyData wing_surfaces(const AeroSnapshot& snapshot) {
   PolyData data;
-  VtpArray delta_cp{"delta_cp"}, circulation{"circulation"}, wing{"wing", 1, true};
+  VtpArray delta_cp{"delta_cp"}, circulation{"circulation"}, wing{"wing", 1, true}, deflection{"deflection"};
+  bool flexible = false;
   for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
     const WingSnapshot& w = snapshot.wings[k];
     add_lattice_quads(data, static_cast<int>(data.points.size()), w.n_chord, w.n_span);
@@ -38,8 +39,14 @@ PolyData wing_surfaces(const AeroSnapshot& snapshot) {
     append(delta_cp.values, w.delta_cp);
     append(circulation.values, w.circulation);
     wing.values.insert(wing.values.end(), w.circulation.size(), double(k));
+    flexible = flexible || !w.deflection.empty();
+    if (w.deflection.empty())
+      deflection.values.insert(deflection.values.end(), w.corners.size(), 0.0);  // a rigid wing
+    else
+      append(deflection.values, w.deflection);
   }
   data.cell_data = {std::move(delta_cp), std::move(circulation), std::move(wing)};
+  if (flexible) data.point_data = {std::move(deflection)};
   return data;
 }
 

@@ -1,5 +1,6 @@
 // A run as ParaView files (VTK XML, core/output/vtp_file.hpp), in DIR/vtk/ (docs/outputs.md, "vtk/"):
-//   frame_NNNNN.vtp  every wing's lattice at step NNNNN (quads; cell data delta_cp, circulation, wing)
+//   frame_NNNNN.vtp  every wing's lattice at step NNNNN (quads; cell data delta_cp, circulation, wing;
+//                    point data deflection when a wing is flexible, 0 on rigid ones)
 //   wake_NNNNN.vtp   every wing's wake lattice (quads; cell data circulation, wing, wake_row)
 //   run.pvd          the time index: both files of each step, parts 0 and 1, at its time t
 //   structure.vtp    the structural wing model at rest in wing axes {a}, when the case has one

@@ -92,6 +92,7 @@ TEST(VtkExport, WingSurfacesHoldEveryPanelWithItsFields) {
   const std::vector<double> circulation = data_array(xml, "CellData", "circulation");
   ASSERT_EQ(circulation.size(), 12u);
   EXPECT_EQ(circulation[3], 1.25);
+  EXPECT_EQ(xml.find("deflection"), std::string::npos);  // both wings rigid
   const std::vector<double> wing = data_array(xml, "CellData", "wing");
   EXPECT_EQ(wing, (std::vector<double>{0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1}));
 
@@ -112,6 +113,17 @@ TEST(VtkExport, WingSurfacesHoldEveryPanelWithItsFields) {
   auto corner = [&](int n) { return Vec3(points[3 * n], points[3 * n + 1], points[3 * n + 2]); };
   const Vec3 normal = (corner(4) - corner(0)).cross(corner(5) - corner(0));
   EXPECT_GT(normal.z(), 0);
+}
+
+TEST(VtkExport, DeflectionIsPointDataAndZeroOnARigidWing) {
+  AeroSnapshot s = flat_pair();
+  for (int n = 0; n < 12; ++n) s.wings[0].deflection.push_back(0.001 * n);
+  testing::ScratchDir dir;
+  write_vtp(wing_surfaces(s), dir.path() / "wings.vtp");
+  const std::vector<double> deflection = data_array(read_text(dir.path() / "wings.vtp"), "PointData", "deflection");
+  ASSERT_EQ(deflection.size(), 24u);
+  EXPECT_FLOAT_EQ(deflection[11], 0.011f);
+  EXPECT_EQ(std::count(deflection.begin() + 12, deflection.end(), 0.0), 12);  // the image given none
 }
 
 TEST(VtkExport, WakeLatticesHoldEveryRowWithItsAge) {
