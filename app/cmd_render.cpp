@@ -40,6 +40,7 @@ void register_render_command(CLI::App& app, Action& action) {
   cmd->add_option("--cycles", r.cycles, "Run this many wing beats instead of the case's length");
   cmd->add_option("--duration", r.duration_s, "Run this many seconds instead of the case's length");
   cmd->add_option("--threads", r.threads, "OpenMP threads (default: every core)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--video", r.video, "Also write DIR/<case name>.mp4 (H.264; --fps a whole number, even --size)");
   cmd->add_flag("-q,--quiet", r.quiet, "No progress bars, no closing line");
   cmd->callback([&action] { action = [] { return render_case(r); }; });
 }

@@ -16,8 +16,10 @@
 #include "core/scene/case_panel.hpp"
 #include "core/scene/frame_schedule.hpp"
 #include "core/scene/wing_scene.hpp"
+#include "core/common/stop_request.hpp"
 #include "render/frame_sink.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "render/video_sink.hpp"
 
 namespace flapsim::app {
 namespace {
@@ -55,6 +57,12 @@ RenderSettings check_options(const RenderRequest& r) {
   if (r.cycles && r.duration_s) throw InputError("--cycles and --duration: give at most one");
   if (r.cycles) require_positive(*r.cycles, "--cycles");
   if (r.duration_s) require_positive(*r.duration_s, "--duration");
+  if (r.video) {
+    if (r.fps != std::round(r.fps) || r.fps > 240)
+      throw InputError("--fps: a video needs a whole number of frames per second in 1 .. 240, got " + format_number(r.fps));
+    if (s.width % 2 != 0 || s.height % 2 != 0)
+      throw InputError("--size: a video needs an even width and height (4:2:0 chroma), got " + r.size);
+  }
   return s;
 }
 
@@ -68,10 +76,14 @@ CaseSpec load_with_length(const RenderRequest& r) {
   return spec;
 }
 
-// Where the frames go: the PNG sequence, and (issue 6, branch `video`) the video encoder's sink.
-std::vector<std::unique_ptr<render::FrameSink>> make_sinks(const StagedOutput& out) {
+// Where the frames go: the PNG sequence and, with --video, the MP4 file.
+std::vector<std::unique_ptr<render::FrameSink>> make_sinks(const StagedOutput& out, const RenderRequest& request,
+                                                           const RenderSettings& settings, const std::string& name) {
   std::vector<std::unique_ptr<render::FrameSink>> sinks;
   sinks.push_back(std::make_unique<render::PngSequenceSink>(out.file("frames")));
+  if (request.video)
+    sinks.push_back(std::make_unique<render::VideoSink>(out.file(name + ".mp4"), settings.width, settings.height,
+                                                        static_cast<int>(request.fps)));
   return sinks;
 }
 
@@ -80,7 +92,7 @@ std::vector<std::unique_ptr<render::FrameSink>> make_sinks(const StagedOutput& o
 int draw_frames(const SnapshotReader& reader, const std::vector<scene::FrameTime>& schedule,
                 scene::WingSceneOptions options,
                 render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<render::FrameSink>>& sinks,
-                bool quiet) {
+                const StopRequest& stop, bool quiet) {
   const nlohmann::json& metadata = reader.metadata();
   const auto snapshot = [&](std::size_t step) { return aero_snapshot(reader.frame(step), metadata); };
   scene::WingSceneScaler scaler(options.field);
@@ -91,6 +103,7 @@ int draw_frames(const SnapshotReader& reader, const std::vector<scene::FrameTime
   int drawn = 0;
   for (const scene::FrameTime& frame : schedule) {
     if (static_cast<std::size_t>(frame.step) >= reader.frames()) break;  // a run stopped early
+    stop.throw_if_requested();
     if (options.panel) options.panel->plot->cursor_x = frame.t;
     scene::Scene s = scene::wing_scene(snapshot(frame.step), options, scales);
     s.time = frame.t;
@@ -99,6 +112,8 @@ int draw_frames(const SnapshotReader& reader, const std::vector<scene::FrameTime
     bar.update(++drawn);
   }
   bar.finish();
+  if (drawn > 0)
+    for (auto& sink : sinks) sink->finish();
   return drawn;
 }
 
@@ -121,12 +136,23 @@ int render_case(const RenderRequest& request) {
     return kExitUnavailable;
   }
   if (!request.quiet) std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer->context().description().c_str());
+  std::vector<std::unique_ptr<render::FrameSink>> sinks;
+  try {
+    sinks = make_sinks(out, request, settings, spec.name);
+  } catch (const render::VideoUnavailable& e) {
+    std::fprintf(stderr, "flapsim: unavailable: %s\n", e.what());
+    return kExitUnavailable;
+  }
+  const StopRequest stop;
 
   if (request.threads > 0) omp_set_num_threads(request.threads);
   ProgressBar run_bar(spec.time.steps, !request.quiet);
   CaseRunOptions run_options;
   run_options.threads = omp_get_max_threads();
-  run_options.on_step = [&run_bar](int done) { run_bar.update(done); };
+  run_options.on_step = [&run_bar, &stop](int done) {
+    run_bar.update(done);
+    stop.throw_if_requested();
+  };
   const RunSummary summary = case_run.run(out, run_options);
   run_bar.finish();
 
@@ -137,8 +163,7 @@ int render_case(const RenderRequest& request) {
   int drawn = 0;
   if (!summary.rows.empty()) {
     const SnapshotReader reader(out.file("snapshots.bin"));
-    auto sinks = make_sinks(out);
-    drawn = draw_frames(reader, schedule, settings.scene, *renderer, sinks, request.quiet);
+    drawn = draw_frames(reader, schedule, settings.scene, *renderer, sinks, stop, request.quiet);
   }
   out.commit();
   if (summary.status != "ok") {
@@ -146,9 +171,11 @@ int render_case(const RenderRequest& request) {
                  summary.error.c_str(), summary.rows.size(), drawn, dir.string().c_str());
     return kExitNumericalError;
   }
-  if (!request.quiet)
+  if (!request.quiet) {
     std::printf("%s: %zu steps, %d frames (%g fps, slowdown %.3g) -> %s\n", spec.name.c_str(), summary.rows.size(),
                 drawn, request.fps, slowdown, (dir / "frames").string().c_str());
+    if (request.video) std::printf("video -> %s\n", (dir / (spec.name + ".mp4")).string().c_str());
+  }
   return kExitOk;
 }
 

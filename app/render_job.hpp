@@ -23,12 +23,14 @@ struct RenderRequest {
   std::string gl = "auto";           // osmesa, egl or auto
   std::optional<double> cycles, duration_s;  // run length instead of the case's; at most one
   int threads = 0;                   // OpenMP threads; 0: every core
+  bool video = false;                // also DIR/<case name>.mp4, H.264 at fps (an integer, even sizes)
   bool quiet = false;
 };
 
 // Checks every option, the case and DIR before any work (InputError naming the option), then runs and
 // draws. Returns the exit status: kExitUnavailable when no GL context can be made (nothing written),
-// kExitNumericalError when the run stops early (the steps before it are kept and drawn).
+// kExitNumericalError when the run stops early (the steps before it are kept and drawn). Ctrl-C stops
+// between steps and frames (Interrupted, nothing written: no DIR, no partial video).
 int render_case(const RenderRequest& request);
 
 }  // namespace flapsim::app

@@ -52,6 +52,20 @@ TEST_F(RenderCommand, RunsTheCaseAndDrawsFramesSampledBySimulationTime) {
   EXPECT_EQ(image.height, 90);
 }
 
+// --video: the same frames also into an MP4 beside them (its decoding is tested in test_video_encoder.cpp),
+// and no partial file left.
+TEST_F(RenderCommand, VideoBesideTheFrames) {
+  std::ofstream(dir() / "moth.toml") << kCoarseMoth;
+  const Run r = flapsim("render moth.toml -o out --cycles 0.25 --size 160x90 --gl osmesa --video");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("video -> out/coarse_moth.mp4\n"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(dir() / "out/coarse_moth.mp4"));
+  EXPECT_GT(fs::file_size(dir() / "out/coarse_moth.mp4"), 1000u);
+  EXPECT_TRUE(fs::exists(dir() / "out/frames/frame_00011.png"));
+  for (const auto& entry : fs::directory_iterator(dir() / "out"))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+}
+
 TEST_F(RenderCommand, BadOptionsStopWithOneLineAndNoOutput) {
   std::ofstream(dir() / "moth.toml") << kCoarseMoth;
   struct Case {
@@ -68,6 +82,8 @@ TEST_F(RenderCommand, BadOptionsStopWithOneLineAndNoOutput) {
       {"--cycles 1 --duration 0.1", "flapsim: error: --cycles and --duration: give at most one\n"},
       {"--gl vulkan", "flapsim: error: --gl: expected osmesa, egl or auto, got 'vulkan'\n"},
       {"-o /proc/flapsim/out", "flapsim: error: /proc/flapsim"},
+      {"--video --size 161x90", "flapsim: error: --size: a video needs an even width and height (4:2:0 chroma), got 161x90\n"},
+      {"--video --fps 29.97", "flapsim: error: --fps: a video needs a whole number of frames per second in 1 .. 240, got 29.97\n"},
   };
   for (const Case& c : cases) {
     const Run r = flapsim(std::string("render moth.toml ") + c.args);
