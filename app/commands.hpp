@@ -18,6 +18,7 @@ inline constexpr int kExitUnavailable = 4;     // a capability this build or mac
 
 void register_main_job(CLI::App& app, Action& action);  // `flapsim` with no subcommand
 void register_figure_command(CLI::App& app, Action& action);
+void register_figures_command(CLI::App& app, Action& action);  // app/cmd_figures.cpp
 void register_check_command(CLI::App& app, Action& action);  // app/cmd_check.cpp
 void register_run_command(CLI::App& app, Action& action);    // app/cmd_run.cpp
 void register_modes_command(CLI::App& app, Action& action);  // app/cmd_modes.cpp

@@ -3,30 +3,46 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
-#include <stdexcept>
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "app/figure_scenes.hpp"
 #include "core/common/errors.hpp"
 
 #if FLAPSIM_WITH_RENDER
-#include "core/geometry/lattice.hpp"
 #include "core/io/staged_output.hpp"
-#include "core/model/mass_properties.hpp"
-#include "core/model/wing_model.hpp"
-#include "core/scene/mesh_figure.hpp"
 #include "render/offscreen_renderer.hpp"
 #endif
 
 namespace flapsim::app {
-namespace {
 
-// "<a>x<b>": an image's width and height or a lattice's chordwise and spanwise panels.
-struct Dimensions {
-  int first, second;
-};
+const std::vector<FigureEntry>& figure_registry() {
+  static const std::vector<FigureEntry> entries = {
+      {"mesh", "Fig. 2: the structural model and the aerodynamic lattice", mesh_figure},
+      {"modes", "Fig. 3: the first four natural modes with their frequencies", modes_figure},
+      {"roots", "Fig. 4: the root angles over one wing beat", roots_figure},
+      {"forces", "Figs. 6-8: force components, magnitude, direction; forced, free and no wake", forces_figure},
+  };
+  return entries;
+}
 
-// Throws InputError "<option>: expected <form> ..." unless `text` is "<a>x<b>" with a, b positive integers.
+const std::vector<std::string>& figure_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const FigureEntry& e : figure_registry()) n.push_back(e.name);
+    return n;
+  }();
+  return names;
+}
+
+const FigureEntry& find_figure(const std::string& name) {
+  for (const FigureEntry& e : figure_registry())
+    if (e.name == name) return e;
+  std::string valid;
+  for (const auto& n : figure_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw InputError("figure '" + name + "': no such figure; valid names: " + valid);
+}
+
 Dimensions parse_dimensions(const std::string& text, const std::string& option, const std::string& form) {
   const std::size_t x = text.find('x');
   auto number = [&](std::string_view part) {
@@ -41,33 +57,33 @@ Dimensions parse_dimensions(const std::string& text, const std::string& option, 
   return {a, b};
 }
 
-void check_name(const std::string& name) {
-  const auto& names = figure_names();
-  if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  std::string valid;
-  for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-  throw InputError("figure '" + name + "': no such figure; valid names: " + valid);
+Dimensions parse_image_size(const std::string& text) {
+  const Dimensions size = parse_dimensions(text, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
+#if FLAPSIM_WITH_RENDER
+  render::check_image_size(size.first, size.second, "--size");
+#endif
+  return size;
 }
 
-// A capability this build or machine lacks: the app says why and exits with kExitUnavailable.
-struct Unavailable : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+FigureOptions parse_figure_options(const std::string& lattice) {
+  const Dimensions panels = parse_dimensions(lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
+  return {panels.first, panels.second};
+}
 
 #if FLAPSIM_WITH_RENDER
 
-int draw_mesh_figure(const FigureRequest& request, Dimensions size, Dimensions lattice_panels) {
-  render::check_image_size(size.first, size.second, "--size");
+namespace {
+
+int render_figure(const FigureRequest& request, const FigureEntry& figure, Dimensions size,
+                  const FigureOptions& options) {
   const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");
   StagedOutput output(request.output_dir);
-  const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  const double mass = mass_properties(model).mass;
-  const Lattice lattice = make_lattice(model.planform, {lattice_panels.first, lattice_panels.second});
+  const scene::Scene scene = figure.build(options);
   try {
     render::OffscreenRenderer renderer(backend, size.first, size.second);
     std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer.context().description().c_str());
-    const render::Image image = renderer.render(scene::mesh_figure_scene(model, lattice, mass));
-    const std::string file = request.name + ".png";
+    const render::Image image = renderer.render(scene);
+    const std::string file = figure.name + ".png";
     render::write_png(image, output.file(file));
     output.commit();
     std::printf("%s\n", (request.output_dir / file).string().c_str());
@@ -77,27 +93,21 @@ int draw_mesh_figure(const FigureRequest& request, Dimensions size, Dimensions l
   }
 }
 
-#else
-
-int draw_mesh_figure(const FigureRequest&, Dimensions, Dimensions) {
-  throw Unavailable("figures need the renderer, and this flapsim was built without it (FLAPSIM_WITH_RENDER=OFF)");
-}
+}  // namespace
 
 #endif
 
-}  // namespace
-
-const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> names = {"mesh"};
-  return names;
-}
-
 int draw_figure(const FigureRequest& request) {
-  check_name(request.name);
-  const Dimensions size = parse_dimensions(request.size, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
-  const Dimensions panels = parse_dimensions(request.lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
+  const FigureEntry& figure = find_figure(request.name);
+  const Dimensions size = parse_image_size(request.size);
+  const FigureOptions options = parse_figure_options(request.lattice);
   try {
-    return draw_mesh_figure(request, size, panels);
+#if FLAPSIM_WITH_RENDER
+    return render_figure(request, figure, size, options);
+#else
+    (void)figure, (void)size, (void)options;
+    throw Unavailable("figures need the renderer, and this flapsim was built without it (FLAPSIM_WITH_RENDER=OFF)");
+#endif
   } catch (const Unavailable& e) {
     std::fprintf(stderr, "flapsim: unavailable: %s\n", e.what());
     return kExitUnavailable;

@@ -1,11 +1,34 @@
-// Drawing one figure into DIR/NAME.png: shared by `flapsim figure` and the main job.
+// The figure registry and drawing figures into DIR/NAME.png: shared by `flapsim figure`, `flapsim figures`
+// and the main job. Each figure is a scene builder (app/figure_scenes.hpp) registered by one line in
+// app/figure.cpp.
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/scene/scene.hpp"
+
 namespace flapsim::app {
+
+// What the scene builders read from the command line, validated.
+struct FigureOptions {
+  int lattice_chordwise = 8, lattice_spanwise = 16;  // the mesh figure's aerodynamic lattice
+};
+
+struct FigureEntry {
+  std::string name;  // as typed: `flapsim figure NAME`
+  std::string what;  // one line: what it shows and the paper's figure number
+  std::function<scene::Scene(const FigureOptions&)> build;
+};
+
+// Every figure, in the order `flapsim figures` draws them.
+const std::vector<FigureEntry>& figure_registry();
+const std::vector<std::string>& figure_names();
+// Throws InputError listing the valid names unless `name` is one.
+const FigureEntry& find_figure(const std::string& name);
 
 struct FigureRequest {
   std::string name = "mesh";
@@ -15,7 +38,21 @@ struct FigureRequest {
   std::string lattice = "8x16";   // NCxNS: chordwise x spanwise panels
 };
 
-const std::vector<std::string>& figure_names();
+// "<a>x<b>": an image's width and height or a lattice's chordwise and spanwise panels.
+struct Dimensions {
+  int first, second;
+};
+// Throws InputError "<option>: expected <form> ..." unless `text` is "<a>x<b>" with a, b positive integers.
+Dimensions parse_dimensions(const std::string& text, const std::string& option, const std::string& form);
+// --size: WIDTHxHEIGHT, each 1 to 8192 with the renderer (InputError naming --size otherwise).
+Dimensions parse_image_size(const std::string& text);
+// --lattice: NCxNS.
+FigureOptions parse_figure_options(const std::string& lattice);
+
+// A capability this build or machine lacks: the app says why and exits with kExitUnavailable.
+struct Unavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // Checks every option first (InputError naming it), then draws the figure through a StagedOutput (so a
 // failure leaves nothing half-written) and prints the image's path. Returns the exit status:

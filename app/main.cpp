@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   Action action;
   register_main_job(app, action);
   register_figure_command(app, action);
+  register_figures_command(app, action);
   register_check_command(app, action);
   register_run_command(app, action);
   register_modes_command(app, action);

@@ -89,7 +89,7 @@ TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
     const char* error;
   };
   const Case cases[] = {
-      {"figure wing", "flapsim: error: figure 'wing': no such figure; valid names: mesh\n"},
+      {"figure wing", "flapsim: error: figure 'wing': no such figure; valid names: mesh, "},
       {"figure mesh --size 0x720",
        "flapsim: error: --size: expected WIDTHxHEIGHT (pixels, e.g. 1280x720) with two positive whole numbers, got "
        "'0x720'\n"},
@@ -106,5 +106,54 @@ TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
     EXPECT_EQ(r.out, "") << c.args;
     EXPECT_TRUE(empty()) << c.args << " left output behind";
+  }
+}
+
+// The paper's figure set: every registered figure at the requested size, a progress line each, and the
+// contact sheet, all at once in DIR (the staging directory gone).
+TEST_F(FigureCommand, FiguresDrawsEveryFigureAndAContactSheet) {
+  const Run r = flapsim("figures -o set --size 480x270 --gl osmesa");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const char* names[] = {"mesh", "modes", "roots", "forces"};
+  const int n = static_cast<int>(std::size(names));
+  for (int k = 0; k < n; ++k) {
+    const std::string line = "[" + std::to_string(k + 1) + "/";
+    const std::string target = std::string(names[k]) + " -> set/" + names[k] + ".png (";
+    EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(target), std::string::npos) << r.out;
+    const fs::path file = dir() / "set" / (std::string(names[k]) + ".png");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    EXPECT_GT(fs::file_size(file), 0u);
+    const flapsim::render::Image image = flapsim::test_support::read_png(file);
+    EXPECT_EQ(image.width, 480) << names[k];
+    EXPECT_EQ(image.height, 270) << names[k];
+  }
+  const flapsim::render::Image sheet = flapsim::test_support::read_png(dir() / "set/contact_sheet.png");
+  EXPECT_EQ(sheet.width, 480);
+  EXPECT_EQ(sheet.height, 270);
+  EXPECT_NE(r.out.find("set/contact_sheet.png\n"), std::string::npos) << r.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 1);  // no staging left
+}
+
+TEST_F(FigureCommand, FiguresChecksEveryOptionBeforeAnyWork) {
+  std::ofstream(dir() / "a_file") << "not a directory";
+  struct Case {
+    const char* args;
+    const char* error;
+  };
+  const Case cases[] = {
+      {"figures --size 0x720", "--size: expected WIDTHxHEIGHT"},
+      {"figures --size 9000x100", "--size: 9000x100 is not a usable image size"},
+      {"figures --gl vulkan", "--gl: expected osmesa, egl or auto, got 'vulkan'"},
+      {"figures --lattice 0x4", "--lattice: expected NCxNS"},
+      {"figures -o a_file", "a_file"},
+  };
+  for (const Case& c : cases) {
+    const Run r = flapsim(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.error), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << c.args;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 1) << c.args;
   }
 }

@@ -1,0 +1,14 @@
+// `roots` (Fig. 4): the shipped Manduca sexta kinematics, assets/kinematics/manduca_22hz.toml.
+#include "app/figure_scenes.hpp"
+#include "core/case/kinematics_file.hpp"
+#include "core/io/staged_output.hpp"
+#include "core/scene/roots_figure.hpp"
+
+namespace flapsim::app {
+
+scene::Scene roots_figure(const FigureOptions&) {
+  const KinematicsFile kinematics = load_kinematics_toml(asset_path("kinematics/manduca_22hz.toml"));
+  return scene::roots_figure_scene(kinematics.name, kinematics.angles, kinematics.frequency_hz);
+}
+
+}  // namespace flapsim::app
