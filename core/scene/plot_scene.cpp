@@ -25,6 +25,7 @@ constexpr double dot_on = 0.005, dot_off = 0.011;
 constexpr double left = 0.17, right = 0.05, legend_width = 0.5;
 constexpr double top = 0.05, title_height = 0.06, header = 0.06, bottom = 0.14;
 constexpr double legend_row = 0.065, legend_sample = 0.08;
+constexpr double y_tick_pitch = 0.035;  // least room per y interval
 }  // namespace style
 
 Vec3 at(double x, double y) { return Vec3(x, y, 0.0); }
@@ -218,16 +219,18 @@ AxisRange shared_x_range(const PlotFigure& figure) {
 PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const AxisRange& x, bool x_tick_labels) {
   check_series(plot);
   PlotLayout layout{box, x, {}, {}, {}, {}};
+  // A short box gets fewer y intervals, so its tick labels (about 0.035 of the figure high) do not touch.
+  const int y_intervals = std::clamp(static_cast<int>((box.top - box.bottom) / style::y_tick_pitch), 2, 5);
   if (plot.y_range) {
     if (!(plot.y_range->max > plot.y_range->min))
       throw InputError(where(plot) + ": y range must have min < max");
     layout.y = *plot.y_range;
   } else {
     const AxisRange data = data_range(plot, false);
-    layout.y = nice_range(data.min, data.max);
+    layout.y = nice_range(data.min, data.max, y_intervals);
   }
   layout.x_ticks = nice_ticks(x.min, x.max);
-  layout.y_ticks = nice_ticks(layout.y.min, layout.y.max);
+  layout.y_ticks = nice_ticks(layout.y.min, layout.y.max, y_intervals);
   const Mapping map{box, x, layout.y};
 
   for (const AxisRange& band : plot.x_bands) {

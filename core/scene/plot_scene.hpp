@@ -78,7 +78,8 @@ struct PlotLayout {
 AxisRange shared_x_range(const PlotFigure& figure);
 
 // Draws `plot` into `box` over `x` (the shared range): bands, grid, zero line, frame, the series clipped
-// to the box, tick labels (those of x only if `x_tick_labels`), the y label and the title.
+// to the box, tick labels (those of x only if `x_tick_labels`), the y label and the title. The y axis has
+// at most 5 intervals, fewer (at least 2) in a box too short for their labels.
 PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const AxisRange& x, bool x_tick_labels);
 
 // The whole figure with its camera; throws as shared_x_range, and InputError for a figure without plots.
