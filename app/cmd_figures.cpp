@@ -36,8 +36,8 @@ int draw_figures(const FiguresRequest& request) {
     render::OffscreenRenderer renderer(backend, size.first, size.second);
     std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer.context().description().c_str());
     const auto& figures = figure_registry();
-    const render::ContactSheetLayout layout =
-        render::contact_sheet_layout(static_cast<int>(figures.size()), size.first, size.second, 22 * renderer.ui_scale());
+    const render::ContactSheetLayout layout = render::contact_sheet_layout(static_cast<int>(figures.size()), size.first,
+                                                                           size.second, 22 * renderer.ui_scale());
     std::vector<render::Image> thumbnails;
     std::vector<std::string> names;
     for (std::size_t k = 0; k < figures.size(); ++k) {

@@ -13,9 +13,8 @@ namespace flapsim::app {
 void write_wing_beat_plot(const std::filesystem::path& run_dir, const std::string& case_name, double period_s,
                           const WingBeatPlotOptions& options) {
   const CsvTable table = CsvTable::read((run_dir / "wing_beat.csv").string());
-  const scene::Scene scene =
-      scene::forces_figure_scene("Aerodynamic force over the last wing beat: " + case_name,
-                                 {scene::last_wing_beat(table, case_name, period_s)});
+  const scene::Scene scene = scene::forces_figure_scene("Aerodynamic force over the last wing beat: " + case_name,
+                                                        {scene::last_wing_beat(table, case_name, period_s)});
 #if FLAPSIM_WITH_RENDER
   const render::GlBackend backend = render::parse_gl_backend(options.gl, "--gl");
   try {

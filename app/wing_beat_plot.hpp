@@ -9,7 +9,7 @@ namespace flapsim::app {
 
 struct WingBeatPlotOptions {
   int width = 1280, height = 720;  // pixels
-  std::string gl = "auto";          // osmesa, egl or auto
+  std::string gl = "auto";         // osmesa, egl or auto
 };
 
 // Reads run_dir/wing_beat.csv (InputError naming it when missing or malformed), draws its last beat of

@@ -71,11 +71,17 @@ PlotFigure forces_plot(const std::string& title, const std::vector<ForceHistory>
   };
   PlotFigure figure{title, {}, true};
   for (const Quantity& q : quantities) {
-    PlotSpec plot{"", "t/T over the last wing beat   (shaded: downstroke)", q.label, {}, AxisRange{0, 1}, {},
+    PlotSpec plot{"",
+                  "t/T over the last wing beat   (shaded: downstroke)",
+                  q.label,
+                  {},
+                  AxisRange{0, 1},
+                  {},
                   runs.front().downstroke};
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const RunStyle& style = kRunStyles[k % kRunStyles.size()];
-      plot.series.push_back({runs[k].name, runs[k].t_over_T, scaled(runs[k].*q.values, q.factor), style.colour, style.line});
+      plot.series.push_back(
+          {runs[k].name, runs[k].t_over_T, scaled(runs[k].*q.values, q.factor), style.colour, style.line});
     }
     figure.plots.push_back(std::move(plot));
   }

@@ -15,11 +15,11 @@ namespace flapsim::scene {
 
 // One run's force over one wing beat.
 struct ForceHistory {
-  std::string name;                 // legend text: "forced", "free", "no wake", or the case's name
-  std::vector<double> t_over_T;     // time since the beat began over the period, (n)
-  std::vector<double> vertical;     // N, (n)
-  std::vector<double> horizontal;   // N, (n)
-  std::vector<double> magnitude;    // N, (n)
+  std::string name;                   // legend text: "forced", "free", "no wake", or the case's name
+  std::vector<double> t_over_T;       // time since the beat began over the period, (n)
+  std::vector<double> vertical;       // N, (n)
+  std::vector<double> horizontal;     // N, (n)
+  std::vector<double> magnitude;      // N, (n)
   std::vector<double> direction_deg;  // (n)
   std::vector<AxisRange> downstroke;  // spans of t/T
 };

@@ -126,7 +126,8 @@ void add_mode_shape(Scene& scene, const FeModel& model, const Mode& mode, double
   for (std::size_t k = 0; k < outline.size(); ++k) {
     const Vec2& a = outline[k];
     const Vec2& b = outline[(k + 1) % outline.size()];
-    scene.segments.push_back({Vec3(a.x(), a.y(), 0) + offset, Vec3(b.x(), b.y(), 0) + offset, style::outline, style::outline_px});
+    scene.segments.push_back(
+        {Vec3(a.x(), a.y(), 0) + offset, Vec3(b.x(), b.y(), 0) + offset, style::outline, style::outline_px});
   }
   for (const StructElement& e : wing.elements)
     if (e.shape == ElementShape::Beam2)
@@ -180,7 +181,8 @@ Scene modes_figure_scene(const FeModel& model, const std::vector<Mode>& modes) {
   scene.labels.push_back({scene.camera.target + 0.5 * scene.camera.visible_extent.y() * view.up,
                           "First " + std::to_string(count) + " natural modes (cf. Fig. 3); peak deflection drawn " +
                               format("%.0f mm", exaggeration * 1e3),
-                          style::text, {0, 20}});
+                          style::text,
+                          {0, 20}});
   return scene;
 }
 

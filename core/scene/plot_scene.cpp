@@ -36,7 +36,8 @@ void check_series(const PlotSpec& plot) {
   if (plot.series.empty()) throw InputError(where(plot) + ": no series to draw");
   for (const PlotSeries& s : plot.series) {
     const std::string name = where(plot) + ": series '" + s.name + "'";
-    if (s.x.empty() || s.y.empty()) throw InputError(name + ": no points (an empty series is never drawn as a blank plot)");
+    if (s.x.empty() || s.y.empty())
+      throw InputError(name + ": no points (an empty series is never drawn as a blank plot)");
     if (s.x.size() != s.y.size())
       throw InputError(name + ": " + std::to_string(s.x.size()) + " x values but " + std::to_string(s.y.size()) +
                        " y values");
@@ -97,7 +98,8 @@ bool clip(const Rect& box, Vec3& a, Vec3& b) {
 void add_polyline(Scene& scene, const std::vector<Vec3>& points, const Colour& colour, LineStyle line_style,
                   float width_px) {
   if (line_style == LineStyle::Solid) {
-    for (std::size_t k = 0; k + 1 < points.size(); ++k) scene.segments.push_back({points[k], points[k + 1], colour, width_px});
+    for (std::size_t k = 0; k + 1 < points.size(); ++k)
+      scene.segments.push_back({points[k], points[k + 1], colour, width_px});
     return;
   }
   const double on = line_style == LineStyle::Dashed ? style::dash_on : style::dot_on;
@@ -222,8 +224,7 @@ PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const A
   // A short box gets fewer y intervals, so its tick labels (about 0.035 of the figure high) do not touch.
   const int y_intervals = std::clamp(static_cast<int>((box.top - box.bottom) / style::y_tick_pitch), 2, 5);
   if (plot.y_range) {
-    if (!(plot.y_range->max > plot.y_range->min))
-      throw InputError(where(plot) + ": y range must have min < max");
+    if (!(plot.y_range->max > plot.y_range->min)) throw InputError(where(plot) + ": y range must have min < max");
     layout.y = *plot.y_range;
   } else {
     const AxisRange data = data_range(plot, false);
@@ -235,11 +236,14 @@ PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const A
 
   for (const AxisRange& band : plot.x_bands) {
     const double a = std::clamp(band.min, x.min, x.max), b = std::clamp(band.max, x.min, x.max);
-    if (b > a) add_quad(scene, map(a, layout.y.min), map(b, layout.y.min), map(b, layout.y.max), map(a, layout.y.max), style::band);
+    if (b > a)
+      add_quad(scene, map(a, layout.y.min), map(b, layout.y.min), map(b, layout.y.max), map(a, layout.y.max),
+               style::band);
   }
   for (double v : layout.x_ticks.values) {
     scene.segments.push_back({map(v, layout.y.min), map(v, layout.y.max), style::grid, style::grid_px});
-    if (x_tick_labels) add_label(scene, map(v, layout.y.min), tick_label(v, layout.x_ticks.decimals), {0, 17}, TextAlign::Centre);
+    if (x_tick_labels)
+      add_label(scene, map(v, layout.y.min), tick_label(v, layout.x_ticks.decimals), {0, 17}, TextAlign::Centre);
   }
   for (double v : layout.y_ticks.values) {
     scene.segments.push_back({map(x.min, v), map(x.max, v), style::grid, style::grid_px});
@@ -247,8 +251,10 @@ PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const A
   }
   if (layout.y.min < 0 && layout.y.max > 0)
     scene.segments.push_back({map(x.min, 0), map(x.max, 0), style::zero_line, style::zero_px});
-  const Vec3 corners[4] = {at(box.left, box.bottom), at(box.right, box.bottom), at(box.right, box.top), at(box.left, box.top)};
-  for (int k = 0; k < 4; ++k) scene.segments.push_back({corners[k], corners[(k + 1) % 4], style::frame, style::frame_px});
+  const Vec3 corners[4] = {at(box.left, box.bottom), at(box.right, box.bottom), at(box.right, box.top),
+                           at(box.left, box.top)};
+  for (int k = 0; k < 4; ++k)
+    scene.segments.push_back({corners[k], corners[(k + 1) % 4], style::frame, style::frame_px});
 
   for (const PlotSeries& s : plot.series) {
     const std::size_t begin = scene.segments.size();
@@ -256,7 +262,8 @@ PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const A
     layout.series_segments.emplace_back(begin, scene.segments.size());
   }
   if (!plot.y_label.empty()) add_label(scene, at(box.left, box.top), plot.y_label, {0, -4}, TextAlign::Left);
-  if (!plot.title.empty()) add_label(scene, at(0.5 * (box.left + box.right), box.top), plot.title, {0, -4}, TextAlign::Centre);
+  if (!plot.title.empty())
+    add_label(scene, at(0.5 * (box.left + box.right), box.top), plot.title, {0, -4}, TextAlign::Centre);
   return layout;
 }
 

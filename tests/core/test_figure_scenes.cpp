@@ -17,8 +17,8 @@
 
 using namespace flapsim;
 using namespace flapsim::scene;
-using flapsim::test_support::HandmadeWingCounts;
 using flapsim::test_support::handmade_wing_model;
+using flapsim::test_support::HandmadeWingCounts;
 
 namespace {
 
@@ -159,7 +159,7 @@ TEST(ForcesFigure, TheLastBeatOfWingBeatCsvWithItsDownstroke) {
 
   const PlotFigure figure = forces_plot("forces", {h, h});
   ASSERT_EQ(figure.plots.size(), 4u);
-  EXPECT_DOUBLE_EQ(figure.plots[0].series[0].y[1], 2.0);  // mN
+  EXPECT_DOUBLE_EQ(figure.plots[0].series[0].y[1], 2.0);   // mN
   EXPECT_DOUBLE_EQ(figure.plots[3].series[0].y[1], 20.0);  // degrees, unscaled
   EXPECT_NE(figure.plots[0].series[0].style, figure.plots[0].series[1].style);
   const Scene scene = forces_figure_scene("forces", {h});
@@ -170,8 +170,9 @@ TEST(ForcesFigure, BadWingBeatFilesAreRefused) {
   const std::string header = "step,t,phi_deg,stroke,F_vertical,F_horizontal,F_magnitude,F_direction_deg\n";
   EXPECT_THROW(last_wing_beat(CsvTable::parse(header, "empty.csv"), "x", 0.1), InputError);
   EXPECT_THROW(last_wing_beat(CsvTable::parse(header + "0,0,1,down,1,1,1,1\n", "one.csv"), "x", 0.1), InputError);
-  EXPECT_THROW(last_wing_beat(CsvTable::parse(header + "0,0,1,sideways,1,1,1,1\n1,0.05,1,up,1,1,1,1\n", "s.csv"), "x", 0.1),
-               InputError);
+  EXPECT_THROW(
+      last_wing_beat(CsvTable::parse(header + "0,0,1,sideways,1,1,1,1\n1,0.05,1,up,1,1,1,1\n", "s.csv"), "x", 0.1),
+      InputError);
   EXPECT_THROW(last_wing_beat(CsvTable::parse("t,stroke\n0,down\n", "cols.csv"), "x", 0.1), InputError);
   EXPECT_THROW(forces_plot("none", {}), InputError);
 }

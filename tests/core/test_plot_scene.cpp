@@ -116,7 +116,8 @@ TEST(PlotScene, DashedAndDottedSeriesAreBrokenInsideTheirSpan) {
 TEST(PlotScene, StackedPlotsShareTheXAxisAndOnlyTheBottomOneLabelsIt) {
   PlotFigure figure{"Forces", {}, true};
   for (const char* name : {"vertical (mN)", "horizontal (mN)", "direction (deg)"})
-    figure.plots.push_back({"", "t/T", name, {line("forced", 11, 2.0), line("free", 11, 1.0, LineStyle::Dashed)}, {}, {}, {}});
+    figure.plots.push_back(
+        {"", "t/T", name, {line("forced", 11, 2.0), line("free", 11, 1.0, LineStyle::Dashed)}, {}, {}, {}});
   const Scene scene = plot_figure_scene(figure);
   int x_tick_labels = 0, legend_labels = 0, x_axis_labels = 0;
   for (const Label& l : scene.labels) {

@@ -54,7 +54,18 @@ class FigureCommand : public ::testing::Test {
     return run;
   }
 
-  bool empty() const { return fs::is_empty(dir_); }
+  // `flapsim <args>` stops before any work: exit status 2, one stderr line containing `error`, nothing
+  // on stdout, and the scratch directory still holding only its `entries` entries.
+  void expect_refused(const std::string& args, const std::string& error, long entries) const {
+    const Run r = flapsim(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(error), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), entries)
+        << args << " left output behind";
+  }
+
   const fs::path& dir() const { return dir_; }
 
  private:
@@ -99,14 +110,7 @@ TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
       {"figure mesh --lattice 8x-2", "--lattice: expected NCxNS"},
       {"figure mesh --gl vulkan", "flapsim: error: --gl: expected osmesa, egl or auto, got 'vulkan'\n"},
   };
-  for (const Case& c : cases) {
-    const Run r = flapsim(c.args);
-    EXPECT_EQ(r.status, 2) << c.args;
-    EXPECT_NE(r.err.find(c.error), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
-    EXPECT_EQ(r.out, "") << c.args;
-    EXPECT_TRUE(empty()) << c.args << " left output behind";
-  }
+  for (const Case& c : cases) expect_refused(c.args, c.error, 0);
 }
 
 // The paper's figure set: every registered figure at the requested size, a progress line each, and the
@@ -148,12 +152,5 @@ TEST_F(FigureCommand, FiguresChecksEveryOptionBeforeAnyWork) {
       {"figures --lattice 0x4", "--lattice: expected NCxNS"},
       {"figures -o a_file", "a_file"},
   };
-  for (const Case& c : cases) {
-    const Run r = flapsim(c.args);
-    EXPECT_EQ(r.status, 2) << c.args;
-    EXPECT_NE(r.err.find(c.error), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
-    EXPECT_EQ(r.out, "") << c.args;
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 1) << c.args;
-  }
+  for (const Case& c : cases) expect_refused(c.args, c.error, 1);  // the file a_file only
 }
