@@ -141,7 +141,7 @@ Scene mode_scene(const FeModel& model, const Mode& mode, double exaggeration, do
   frame_camera(scene, view, geometry_extent(scene, view), 0.0, 0.0);
   scene.camera.viewport = {0.0, 0.0, 0.7, 1.0};  // the panel takes the rest
   scene.colour_bar = deflection_bar();
-  scene.panel = Panel{"Mode shape: " + model_label(model.wing),
+  scene.panel = Panel{"Mode shape: " + model.wing.name,
                       {{"kind", mode.label()},
                        {"frequency", format("%.2f Hz", mode.frequency_hz)},
                        {"peak deflection drawn", format("%.1f mm", exaggeration * 1e3)},
