@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +50,18 @@ class CommandTest : public ::testing::Test {
     run.err = err.str();
     std::filesystem::remove(err_file);
     return run;
+  }
+
+  // `flapsim <args>` stops before any work: exit status 2, one stderr line containing `error`, nothing
+  // on stdout, and the scratch directory still holding only its `entries` entries.
+  void expect_refused(const std::string& args, const std::string& error, long entries) const {
+    const Run r = flapsim(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(error), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_), std::filesystem::directory_iterator()), entries)
+        << args << " left output behind";
   }
 
   bool empty() const { return std::filesystem::is_empty(dir_); }
