@@ -54,13 +54,6 @@ struct Unavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "<a>x<b>": an image's width and height or a lattice's chordwise and spanwise panels.
-struct Dimensions {
-  int first, second;
-};
-// Throws InputError "<option>: expected <form> ..." unless `text` is "<a>x<b>" with a, b positive integers.
-Dimensions parse_dimensions(const std::string& text, const std::string& option, const std::string& form);
-
 // Checks every option first (InputError naming it), then draws the figure through a StagedOutput (so a
 // failure leaves nothing half-written) and prints the image's path. Returns the exit status:
 // kExitUnavailable, with one line saying why, when this build has no renderer or no GL context can be made.

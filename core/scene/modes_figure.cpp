@@ -146,7 +146,8 @@ Scene mode_scene(const FeModel& model, const Mode& mode, double exaggeration, do
                        {"frequency", format("%.2f Hz", mode.frequency_hz)},
                        {"peak deflection drawn", format("%.1f mm", exaggeration * 1e3)},
                        {"phase", format("%.0f deg", phase * 180.0 / std::numbers::pi)}},
-                      {}};
+                      {},
+                      std::nullopt};
   return scene;
 }
 

@@ -34,7 +34,7 @@ std::string where(const PlotSpec& plot) { return "plot '" + (plot.title.empty() 
 
 void check_series(const PlotSpec& plot) {
   if (plot.series.empty()) throw InputError(where(plot) + ": no series to draw");
-  for (const PlotSeries& s : plot.series) {
+  for (const LineSeries& s : plot.series) {
     const std::string name = where(plot) + ": series '" + s.name + "'";
     if (s.x.empty() || s.y.empty())
       throw InputError(name + ": no points (an empty series is never drawn as a blank plot)");
@@ -50,7 +50,7 @@ void check_series(const PlotSpec& plot) {
 
 AxisRange data_range(const PlotSpec& plot, bool x_axis) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const PlotSeries& s : plot.series) {
+  for (const LineSeries& s : plot.series) {
     const auto& v = x_axis ? s.x : s.y;
     const auto [min, max] = std::minmax_element(v.begin(), v.end());
     lo = std::min(lo, *min);
@@ -124,7 +124,7 @@ void add_polyline(Scene& scene, const std::vector<Vec3>& points, const Colour& c
 }
 
 // The series' segments inside the box; a run of points leaving the box ends one polyline.
-void add_series(Scene& scene, const PlotSeries& s, const Mapping& map) {
+void add_series(Scene& scene, const LineSeries& s, const Mapping& map) {
   std::vector<Vec3> run;
   for (std::size_t k = 0; k + 1 < s.x.size(); ++k) {
     Vec3 a = map(s.x[k], s.y[k]), b = map(s.x[k + 1], s.y[k + 1]);
@@ -153,7 +153,7 @@ std::vector<LegendItem> legend_items(const PlotFigure& figure) {
   std::vector<LegendItem> items;
   std::set<std::string> seen;
   for (const PlotSpec& plot : figure.plots)
-    for (const PlotSeries& s : plot.series)
+    for (const LineSeries& s : plot.series)
       if (seen.insert(s.name).second) items.push_back({s.name, s.colour, s.style});
   return items;
 }
@@ -256,7 +256,7 @@ PlotLayout add_plot(Scene& scene, const PlotSpec& plot, const Rect& box, const A
   for (int k = 0; k < 4; ++k)
     scene.segments.push_back({corners[k], corners[(k + 1) % 4], style::frame, style::frame_px});
 
-  for (const PlotSeries& s : plot.series) {
+  for (const LineSeries& s : plot.series) {
     const std::size_t begin = scene.segments.size();
     add_series(scene, s, map);
     layout.series_segments.emplace_back(begin, scene.segments.size());

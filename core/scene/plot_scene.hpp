@@ -20,7 +20,7 @@ inline constexpr double kFigureWidth = 16.0 / 9.0;
 
 enum class LineStyle { Solid, Dashed, Dotted };
 
-struct PlotSeries {
+struct LineSeries {
   std::string name;          // legend text
   std::vector<double> x, y;  // (n) each, n >= 2, finite
   Colour colour;
@@ -35,7 +35,7 @@ struct PlotSpec {
   std::string title;    // centred above the axes box; may be empty
   std::string x_label;  // with its unit, e.g. "t/T"; drawn under the bottom plot of a figure
   std::string y_label;  // with its unit, e.g. "vertical force (mN)"; above the box's top-left corner
-  std::vector<PlotSeries> series;
+  std::vector<LineSeries> series;
   std::optional<AxisRange> x_range, y_range;  // unset: the data's range widened to whole ticks
   std::vector<AxisRange> x_bands;             // spans of x shaded behind the data (e.g. the downstroke)
 };

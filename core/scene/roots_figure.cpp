@@ -15,9 +15,9 @@ constexpr Colour blue{0.00f, 0.45f, 0.70f, 1.0f};
 constexpr Colour bluish_green{0.00f, 0.62f, 0.45f, 1.0f};
 constexpr Colour reddish_purple{0.80f, 0.47f, 0.65f, 1.0f};
 
-PlotSeries sampled(const std::string& name, const PeriodicSignal& signal, double period, int samples,
+LineSeries sampled(const std::string& name, const PeriodicSignal& signal, double period, int samples,
                    const Colour& colour, LineStyle style) {
-  PlotSeries s{name, {}, {}, colour, style};
+  LineSeries s{name, {}, {}, colour, style};
   for (int k = 0; k <= samples; ++k) {
     const double t_over_T = static_cast<double>(k) / samples;
     s.x.push_back(t_over_T);

@@ -59,7 +59,7 @@ TEST(RootsFigure, SamplesEachAngleInDegreesOverOneBeat) {
   EXPECT_EQ(without.plots[0].series.size(), 3u);
   const PlotFigure with = roots_plot("sines", sine_angles(true), 20.0, 100);
   ASSERT_EQ(with.plots[0].series.size(), 4u);
-  const PlotSeries& phi = with.plots[0].series[0];
+  const LineSeries& phi = with.plots[0].series[0];
   ASSERT_EQ(phi.x.size(), 101u);
   EXPECT_DOUBLE_EQ(phi.x.front(), 0.0);
   EXPECT_DOUBLE_EQ(phi.x.back(), 1.0);

@@ -13,8 +13,8 @@ using namespace flapsim::scene;
 
 namespace {
 
-PlotSeries line(const std::string& name, int points, double slope, LineStyle style = LineStyle::Solid) {
-  PlotSeries s{name, {}, {}, Colour{0.1f, 0.2f, 0.9f, 1.0f}, style};
+LineSeries line(const std::string& name, int points, double slope, LineStyle style = LineStyle::Solid) {
+  LineSeries s{name, {}, {}, Colour{0.1f, 0.2f, 0.9f, 1.0f}, style};
   for (int k = 0; k < points; ++k) {
     s.x.push_back(k / double(points - 1));
     s.y.push_back(slope * s.x.back());
@@ -137,22 +137,22 @@ TEST(PlotScene, StackedPlotsShareTheXAxisAndOnlyTheBottomOneLabelsIt) {
 }
 
 TEST(PlotScene, EmptyOrBrokenSeriesAreRefusedNotDrawnBlank) {
-  auto figure_with = [](PlotSeries s) { return PlotFigure{"", {PlotSpec{"", "", "F (mN)", {s}, {}, {}, {}}}, true}; };
-  PlotSeries empty{"forced", {}, {}, {}, LineStyle::Solid};
+  auto figure_with = [](LineSeries s) { return PlotFigure{"", {PlotSpec{"", "", "F (mN)", {s}, {}, {}, {}}}, true}; };
+  LineSeries empty{"forced", {}, {}, {}, LineStyle::Solid};
   EXPECT_THROW(plot_figure_scene(figure_with(empty)), InputError);
   try {
     plot_figure_scene(figure_with(empty));
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("series 'forced': no points"), std::string::npos) << e.what();
   }
-  PlotSeries mismatched = line("m", 4, 1.0);
+  LineSeries mismatched = line("m", 4, 1.0);
   mismatched.y.pop_back();
   EXPECT_THROW(plot_figure_scene(figure_with(mismatched)), InputError);
-  PlotSeries single = line("s", 2, 1.0);
+  LineSeries single = line("s", 2, 1.0);
   single.x.pop_back();
   single.y.pop_back();
   EXPECT_THROW(plot_figure_scene(figure_with(single)), InputError);
-  PlotSeries nan = line("n", 4, 1.0);
+  LineSeries nan = line("n", 4, 1.0);
   nan.y[2] = std::nan("");
   EXPECT_THROW(plot_figure_scene(figure_with(nan)), InputError);
   EXPECT_THROW(plot_figure_scene(PlotFigure{"none", {}, true}), InputError);
