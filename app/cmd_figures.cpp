@@ -16,14 +16,6 @@
 #endif
 
 namespace flapsim::app {
-namespace {
-
-struct FiguresRequest {
-  std::filesystem::path output_dir = "flapsim-out";
-  std::string size = "1280x720";
-  std::string gl = "auto";
-  std::string lattice = "8x16";
-};
 
 #if FLAPSIM_WITH_RENDER
 
@@ -72,8 +64,6 @@ int draw_figures(const FiguresRequest& request) {
 }
 
 #endif
-
-}  // namespace
 
 void register_figures_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("figures", "Draw every figure (the paper's set) and a contact sheet into DIR");

@@ -1,5 +1,6 @@
 // `flapsim run CASE.toml -o DIR`: validates the case fully, then runs it through the solver into DIR:
-// forces.csv, snapshots.bin, summary.json and, with --vtk, the ParaView files vtk/ (docs/outputs.md). A bad
+// forces.csv, snapshots.bin, summary.json, for root-angle motions wing_beat.csv and its plot wing_beat.png
+// and, with --vtk, the ParaView files vtk/ (docs/outputs.md). A bad
 // case exits 2 and creates no DIR; a numerical failure exits 3 with every step before it kept in DIR.
 #include <omp.h>
 
@@ -7,7 +8,9 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/figure.hpp"
 #include "app/progress.hpp"
+#include "app/wing_beat_plot.hpp"
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
 #include "core/output/vtk_export.hpp"
@@ -23,6 +26,7 @@ struct RunArgs {
   int steps = 0;        // 0: the case's
   bool snapshots = true;
   bool vtk = false;     // convert snapshots.bin into vtk/ after the run
+  bool plot = true;     // wing_beat.png for a root-angle motion
   int fault_step = -1;
 };
 
@@ -42,8 +46,17 @@ int run(const RunArgs& args) {
   options.threads = omp_get_max_threads();
   options.on_step = [&bar](int done) { bar.update(done); };
   options.fault_step = args.fault_step;
-  const RunSummary summary = case_run.run(out, options);
+  RunSummary summary = case_run.run(out, options);
   bar.finish();
+  if (args.plot && summary.wing_beat && !summary.rows.empty()) {
+    try {
+      write_wing_beat_plot(out.file("wing_beat.csv").parent_path(), summary.case_name, case_run.spec().motion.period());
+      summary.outputs.insert(summary.outputs.end() - 1, "wing_beat.png");  // before summary.json, the last
+      write_summary_json(out.file("summary.json"), summary);
+    } catch (const Unavailable& e) {  // the numbers are what matters: say why there is no picture and go on
+      std::fprintf(stderr, "flapsim: no wing_beat.png: %s\n", e.what());
+    }
+  }
   if (args.vtk) {
     write_vtk_series(out.file("snapshots.bin"), out);
     if (!case_run.spec().wing.model.empty())
@@ -73,6 +86,7 @@ void register_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--threads", args.threads, "OpenMP threads (default: every core)")->check(CLI::PositiveNumber);
   cmd->add_option("--steps", args.steps, "Run this many steps instead of the case's")->check(CLI::PositiveNumber);
   cmd->add_flag("!--no-snapshots", args.snapshots, "Do not write snapshots.bin");
+  cmd->add_flag("!--no-plot", args.plot, "Do not draw wing_beat.png (root-angle motions)");
   cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
   cmd->add_option("--fault-step", args.fault_step)->group("");

@@ -59,4 +59,16 @@ struct Unavailable : std::runtime_error {
 // kExitUnavailable, with one line saying why, when this build has no renderer or no GL context can be made.
 int draw_figure(const FigureRequest& request);
 
+struct FiguresRequest {
+  std::filesystem::path output_dir = "flapsim-out";
+  std::string size = "1280x720";  // WIDTHxHEIGHT, pixels
+  std::string gl = "auto";        // osmesa, egl or auto
+  std::string lattice = "8x16";   // the mesh figure's lattice
+};
+
+// `flapsim figures`: every registered figure into DIR/NAME.png with a progress line each, then
+// DIR/contact_sheet.png, all through one StagedOutput (app/cmd_figures.cpp). Throws InputError for a bad
+// option before any work and Unavailable when there is no renderer or GL context.
+int draw_figures(const FiguresRequest& request);
+
 }  // namespace flapsim::app

@@ -25,13 +25,19 @@ TEST_F(FigureCommand, MeshWritesThePngOfTheRequestedSizeAndPrintsItsPath) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 1);  // no staging left
 }
 
-TEST_F(FigureCommand, MainJobWritesTheMeshFigureIntoFlapsimOut) {
+// The README's first command ends in `flapsim`: the figure set, its contact sheet and the wake video.
+TEST_F(FigureCommand, MainJobDrawsTheFigureSetAndTheWakeVideo) {
   const Run r = flapsim("");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "flapsim-out/mesh.png\n");
-  const flapsim::render::Image image = flapsim::test_support::read_png(dir() / "flapsim-out/mesh.png");
-  EXPECT_EQ(image.width, 1280);
-  EXPECT_EQ(image.height, 720);
+  for (const char* name : {"mesh", "modes", "roots", "wake", "forces", "contact_sheet"}) {
+    const flapsim::render::Image image = flapsim::test_support::read_png(dir() / "flapsim-out" / (std::string(name) + ".png"));
+    EXPECT_EQ(image.width, 1280) << name;
+    EXPECT_EQ(image.height, 720) << name;
+  }
+  EXPECT_NE(r.out.find("flapsim-out/contact_sheet.png\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("video -> flapsim-out/wake/manduca_forced.mp4\n"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(dir() / "flapsim-out/wake/manduca_forced.mp4"), 10000u);
+  EXPECT_TRUE(fs::exists(dir() / "flapsim-out/wake/frames/frame_00089.png"));  // 2 beats, 1.5 s each at 30 fps
 }
 
 TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
