@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/common/errors.hpp"
+#include "core/scene/colour_map.hpp"
 
 namespace flapsim::scene {
 namespace {
@@ -16,20 +17,12 @@ constexpr Colour outline{0.55f, 0.55f, 0.55f, 1.0f};
 constexpr Colour vein{0.20f, 0.20f, 0.20f, 1.0f};
 constexpr Colour text{0.15f, 0.15f, 0.15f, 1.0f};
 constexpr float outline_px = 1.0f, vein_px = 1.5f;
-// ColorBrewer RdBu end points and centre (#0571b0, #f7f7f7, #ca0020): a local stand-in for the shared
-// diverging colour map.
-constexpr Colour down{0.020f, 0.443f, 0.690f, 1.0f};
-constexpr Colour zero{0.969f, 0.969f, 0.969f, 1.0f};
-constexpr Colour up{0.792f, 0.000f, 0.125f, 1.0f};
 }  // namespace style
 
-// Blue-white-red over [-1, 1], clamped.
-Colour diverging(double value) {
-  const float s = static_cast<float>(std::clamp(value, -1.0, 1.0));
-  const Colour& end = s < 0 ? style::down : style::up;
-  const float f = std::abs(s);
-  return {style::zero.r + f * (end.r - style::zero.r), style::zero.g + f * (end.g - style::zero.g),
-          style::zero.b + f * (end.b - style::zero.b), 1.0f};
+// Skin colour of the normalized deflection w / max|w| in [-1, 1].
+const ColourMap& deflection_map() {
+  static const ColourMap map = ColourMap::diverging(1.0);
+  return map;
 }
 
 // The camera's axes: towards the camera (aft, inboard, above), image right (about +y) and image up.
@@ -77,7 +70,7 @@ void frame_camera(Scene& scene, const ViewAxes& view, const ImageExtent& e, doub
   scene.camera.visible_extent = Vec2(1.08 * width, (1.06 + top + bottom) * height);
 }
 
-ColourBar deflection_bar() { return {"w / max|w|", -1.0, 1.0, {style::down, style::zero, style::up}}; }
+ColourBar deflection_bar() { return deflection_map().bar("w / max|w|"); }
 
 std::string format(const char* fmt, double value) {
   char text[64];
@@ -115,7 +108,7 @@ void add_mode_shape(Scene& scene, const FeModel& model, const Mode& mode, double
     const Vec3 pa = position(a), pb = position(b), pd = position(d);
     const Vec3 n = (pb - pa).cross(pd - pa);
     const Vec3 normal = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::UnitZ();
-    for (int k : {a, b, d}) scene.triangles.push_back({position(k), normal, diverging(c * w_hat[k])});
+    for (int k : {a, b, d}) scene.triangles.push_back({position(k), normal, deflection_map()(c * w_hat[k])});
   };
   for (const StructElement& e : wing.elements) {
     if (e.shape == ElementShape::Beam2) continue;
