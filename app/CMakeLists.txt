@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 file(GLOB FLAPSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT FLAPSIM_WITH_RENDER)  # `flapsim render` needs the renderer; without it the command does not exist
-  list(FILTER FLAPSIM_APP_SOURCES EXCLUDE REGEX "/(cmd_render|render_job)\\.cpp$")
+  list(FILTER FLAPSIM_APP_SOURCES EXCLUDE REGEX "/(cmd_render|render_job|mode_animation)\\.cpp$")
 endif()
 add_executable(flapsim ${FLAPSIM_APP_SOURCES})
 target_link_libraries(flapsim PRIVATE flapsim_core CLI11::CLI11)

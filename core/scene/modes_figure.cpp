@@ -128,10 +128,14 @@ void add_mode_shape(Scene& scene, const FeModel& model, const Mode& mode, double
 }
 
 Scene mode_scene(const FeModel& model, const Mode& mode, double exaggeration, double phase) {
+  // Framed on both extremes of the oscillation, so that every phase has the same camera (an animation).
+  Scene extremes;
+  add_mode_shape(extremes, model, mode, exaggeration, 0.0, Vec3::Zero());
+  add_mode_shape(extremes, model, mode, exaggeration, std::numbers::pi, Vec3::Zero());
+  const ViewAxes view = oblique_view();
   Scene scene;
   add_mode_shape(scene, model, mode, exaggeration, phase, Vec3::Zero());
-  const ViewAxes view = oblique_view();
-  frame_camera(scene, view, geometry_extent(scene, view), 0.0, 0.0);
+  frame_camera(scene, view, geometry_extent(extremes, view), 0.0, 0.0);
   scene.camera.viewport = {0.0, 0.0, 0.7, 1.0};  // the panel takes the rest
   scene.colour_bar = deflection_bar();
   scene.panel = Panel{"Mode shape: " + model.wing.name,

@@ -25,7 +25,8 @@ std::vector<double> normalized_deflection(const FeModel& model, const Mode& mode
 void add_mode_shape(Scene& scene, const FeModel& model, const Mode& mode, double exaggeration, double phase,
                     const Vec3& offset);
 
-// One mode with its camera, colour bar and a panel (kind, frequency, exaggeration, phase).
+// One mode with its camera, colour bar and a panel (kind, frequency, exaggeration, phase). The camera
+// frames both extremes of the oscillation, so it is the same at every phase.
 Scene mode_scene(const FeModel& model, const Mode& mode, double exaggeration, double phase);
 
 // The first four modes (fewer if fewer are given; at least one) in a 2 x 2 grid, each titled

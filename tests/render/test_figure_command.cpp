@@ -100,3 +100,22 @@ TEST_F(FigureCommand, FiguresChecksEveryOptionBeforeAnyWork) {
   };
   for (const Case& c : cases) expect_refused(c.args, c.error, 1);  // the file a_file only
 }
+
+// `flapsim modes --animate K`: one period of mode K in frames_per_cycle frames, PNGs and an MP4; a mode
+// beyond those computed, or an odd size, stops before any work.
+TEST_F(FigureCommand, ModesAnimateDrawsTheOscillationAndRefusesBadOptions) {
+  const Run r = flapsim("modes moth -o out --animate 2 -n 2 --cycles 1 --frames-per-cycle 8 --size 160x90 --gl osmesa");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote out/mode_2.mp4 and 8 frames in out/mode_2/frames\n"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir() / "out/mode_2/frames/frame_00007.png"));
+  EXPECT_FALSE(fs::exists(dir() / "out/mode_2/frames/frame_00008.png"));
+  EXPECT_GT(fs::file_size(dir() / "out/mode_2.mp4"), 500u);
+  const flapsim::render::Image first = flapsim::test_support::read_png(dir() / "out/mode_2/frames/frame_00000.png");
+  const flapsim::render::Image half = flapsim::test_support::read_png(dir() / "out/mode_2/frames/frame_00004.png");
+  EXPECT_EQ(first.width, 160);
+  EXPECT_NE(first.rgba, half.rgba);  // phase 0 and pi: the wing deflected the other way
+  fs::remove_all(dir() / "out");
+  expect_refused("modes moth -o out --animate 5", "flapsim: error: --animate: mode 5 asked for, but only 4 modes are "
+                                                  "computed (raise -n)\n", 0);
+  expect_refused("modes moth -o out --animate 1 --size 161x90", "--size: a video needs an even width and height", 0);
+}
