@@ -54,7 +54,13 @@ CouplingStepReport FreeWingCoupler::iterate(AeroSolver& solver) {
     if (k == options_.max_iterations) break;
     previous_force = force;
     const Eigen::VectorXd load = wing_.aerodynamic_load(right) + wing_.inertial_load(right.pose, q_);
-    const Eigen::VectorXd target = dynamics_ ? dynamics_->solve(load, state_) : wing_.deflection(load);
+    Eigen::VectorXd target;
+    try {
+      target = dynamics_ ? dynamics_->solve(load, state_) : wing_.deflection(load);
+    } catch (const NumericalError& e) {  // a diverging iteration: say where
+      throw NumericalError("step " + std::to_string(report.step) + ", free-wing iteration " + std::to_string(k) +
+                           ": " + e.what());
+    }
     const Eigen::VectorXd residual = target - q_;
     if (previous_residual.size() > 0) {  // Aitken: omega_k = -omega_(k-1) r_(k-1).(r_k - r_(k-1)) / |r_k - r_(k-1)|^2
       const Eigen::VectorXd change = residual - previous_residual;
@@ -64,7 +70,8 @@ CouplingStepReport FreeWingCoupler::iterate(AeroSolver& solver) {
     q_ += omega * residual;
     previous_residual = residual;
     if (!q_.allFinite())
-      throw NumericalError("step " + std::to_string(report.step) + ": the free-wing deflection is not finite");
+      throw NumericalError("step " + std::to_string(report.step) + ", free-wing iteration " + std::to_string(k) +
+                           ": the deflection is not finite");
   }
   report.tip_deflection = wing_.node_deflection(q_).cwiseAbs().maxCoeff();
   if (!report.converged && options_.stop_on_nonconvergence)

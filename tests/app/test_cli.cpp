@@ -315,6 +315,23 @@ TEST_F(Cli, FreeWingStepThatDoesNotConvergeCanStopTheRun) {
   EXPECT_EQ(lines_of(read_all(out / "forces.csv")).size(), 1u);  // the header: nothing half-computed
 }
 
+// A wing a thousand times too soft, iterated without relaxation, diverges: the run stops (exit 3) naming
+// the step and the iteration, and no file holds a NaN.
+TEST_F(Cli, DivergingFreeWingIterationStopsWithoutNaNOutput) {
+  std::string text = free_wing("relaxation = 1.0\nmax_iterations = 50");
+  const std::string model = "model = \"moth\"\n";
+  text.replace(text.find(model), model.size(), model + "stiffness_factor = 0.001\n");
+  const fs::path case_file = write("soft.toml", text), out = dir() / "soft";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.err.find("flapsim: numerical error: step 0, free-wing iteration "), std::string::npos) << r.err;
+  for (const char* f : {"forces.csv", "wing_beat.csv", "summary.json"}) {
+    const std::string content = read_all(out / f);
+    EXPECT_EQ(content.find("nan"), std::string::npos) << f;
+    EXPECT_EQ(content.find("inf"), std::string::npos) << f;
+  }
+}
+
 TEST_F(Cli, StructureThatDoesNotCoverThePlanformIsABadCase) {
   std::string text = free_wing("");
   text.replace(text.find("planform = \"moth\""), 17, "span = 0.3\nchord = 0.05");
