@@ -7,7 +7,7 @@
 namespace flapsim::app {
 
 scene::Scene wake_figure() {
-  return scene::wake_figure_scene(load_case(asset_path("cases/manduca_forced.toml")), 16.0 / 9.0);
+  return scene::wake_figure_scene(load_case(asset_path("cases/manduca_forced.toml")), 1280, 720);
 }
 
 }  // namespace flapsim::app

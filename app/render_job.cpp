@@ -48,7 +48,7 @@ RenderSettings check_options(const RenderRequest& r) {
   if (r.elevation_deg) s.scene.camera.elevation = *r.elevation_deg * kRad;
   require_positive(r.distance, "--distance");
   s.scene.camera.distance = r.distance;
-  s.scene.aspect = static_cast<double>(s.width) / s.height;
+  s.scene.width_px = s.width, s.scene.height_px = s.height;
   s.scene.wake_lines = r.wake;
   require_positive(r.fps, "--fps");
   if (r.slowdown) require_positive(*r.slowdown, "--slowdown");

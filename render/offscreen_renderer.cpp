@@ -18,7 +18,7 @@ namespace {
 constexpr int kMaxSide = 8192;
 }
 
-int ui_scale_for(int width, int height) { return std::max(1, std::min(width / 640, height / 360)); }
+int ui_scale_for(int width, int height) { return scene::ui_scale(width, height); }
 
 void check_image_size(int width, int height, const std::string& what) {
   if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)

@@ -5,6 +5,10 @@
 // scene gives the same pixels.
 #pragma once
 
+#include <cstddef>
+#include <limits>
+#include <vector>
+
 #include "core/scene/scene.hpp"
 #include "render/view_transform.hpp"
 
@@ -25,9 +29,25 @@ class Overlay {
 
  private:
   void build_frame(const scene::Scene& scene, const ViewTransform& view);
+  void panel_window(const scene::Panel& panel, const scene::ColourBar* bar, bool plot_elsewhere,
+                    const PixelRect& viewport);
+
+  // What the first ImGui frame of an image measures of the panel, so that the second fits it in the
+  // image's height: the last rows, then the legend, are left out until it does.
+  struct PanelFit {
+    std::size_t rows_shown = std::numeric_limits<std::size_t>::max();
+    bool legend_shown = true;
+    std::vector<float> row_heights;  // px, (rows drawn)
+    float legend_height = 0;         // px
+    float height = 0;                // the window's, px
+    float overflow = 0;              // px below the image's bottom margin
+    // Leaves out what must go for the measured panel to fit.
+    void shrink_to_fit();
+  };
 
   ImGuiContext* context_ = nullptr;
   int ui_scale_;
+  PanelFit fit_;
 };
 
 }  // namespace flapsim::render

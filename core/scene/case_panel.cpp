@@ -26,19 +26,23 @@ double amplitude(const PeriodicSignal& signal) {
   return 0.5 * (hi - lo);
 }
 
-std::string amplitudes(const MotionSpec& m) {
+using Rows = std::vector<std::pair<std::string, std::string>>;
+
+// One row per amplitude, so that each value fits a narrow panel's column.
+Rows amplitude_rows(const MotionSpec& m) {
   switch (m.kind) {
-    case MotionKind::Fixed: return "fixed wing";
-    case MotionKind::Heave: return format("heave %.3g mm", 1e3 * m.amplitude);
-    case MotionKind::Pitch: return format("pitch %.3g deg", kDeg * m.amplitude);
+    case MotionKind::Fixed: return {{"motion", "fixed wing"}};
+    case MotionKind::Heave: return {{"heave amplitude", format("%.3g mm", 1e3 * m.amplitude)}};
+    case MotionKind::Pitch: return {{"pitch amplitude", format("%.3g deg", kDeg * m.amplitude)}};
     case MotionKind::RootAngles: break;
   }
-  std::string text;
+  Rows rows;
   const std::pair<const char*, const PeriodicSignal*> angles[] = {
       {"flap", m.angles.phi.get()}, {"pitch", m.angles.theta.get()}, {"lead-lag", m.angles.psi.get()}};
   for (const auto& [name, signal] : angles)
-    if (signal) text += (text.empty() ? "" : ", ") + std::string(name) + format(" %.3g", kDeg * amplitude(*signal));
-  return text.empty() ? "none" : text + " deg";
+    if (signal) rows.push_back({std::string(name) + " amplitude", format("%.3g deg", kDeg * amplitude(*signal))});
+  if (rows.empty()) rows.push_back({"amplitudes", "none"});
+  return rows;
 }
 
 const char* wake_name(WakeModel w) {
@@ -54,27 +58,32 @@ const char* wake_name(WakeModel w) {
 
 std::vector<std::pair<std::string, std::string>> case_panel_rows(const CaseSpec& spec) {
   const auto& st = spec.structure;
-  return {
+  Rows rows = {
       {"case", spec.name},
       {"frequency", spec.motion.periodic() ? format("%.3g Hz", spec.motion.frequency_hz) : "-"},
-      {"amplitudes", amplitudes(spec.motion)},
+  };
+  const Rows amplitudes = amplitude_rows(spec.motion);
+  rows.insert(rows.end(), amplitudes.begin(), amplitudes.end());
+  const Rows rest = {
       {"speed", format("%.3g m/s", spec.flow.speed)},
       {"stiffness factor", !st ? "- (rigid)" : st->stiffness_factor ? format("%.3g", *st->stiffness_factor) : "model's"},
       {"wake model", wake_name(spec.wake.model)},
       {"wing", !st ? "rigid" : spec.coupling.condition == WingCondition::Free ? "free (elastic)" : "forced"},
   };
+  rows.insert(rows.end(), rest.begin(), rest.end());
+  return rows;
 }
 
 Plot force_history_plot(const std::vector<ForceRow>& rows) {
-  PlotSeries vertical{"vertical F_z", {0.84f, 0.37f, 0.00f, 1.0f}, {}, {}};
-  PlotSeries horizontal{"horizontal F_x", {0.00f, 0.45f, 0.70f, 1.0f}, {}, {}};
+  PlotSeries vertical{"F_z up", {0.84f, 0.37f, 0.00f, 1.0f}, {}, {}};
+  PlotSeries horizontal{"F_x aft", {0.00f, 0.45f, 0.70f, 1.0f}, {}, {}};
   for (const ForceRow& r : rows) {
     vertical.x.push_back(r.t);
     vertical.y.push_back(1e3 * r.loads.force_i.z());
     horizontal.x.push_back(r.t);
     horizontal.y.push_back(1e3 * r.loads.force_i.x());
   }
-  return {"force (mN) against t (s)", {vertical, horizontal}, std::nullopt};
+  return {"force (mN) vs t (s)", {vertical, horizontal}, std::nullopt};
 }
 
 }  // namespace flapsim::scene

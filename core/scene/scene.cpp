@@ -1,6 +1,10 @@
 #include "core/scene/scene.hpp"
 
+#include <algorithm>
+
 namespace flapsim::scene {
+
+int ui_scale(int width, int height) { return std::max(1, std::min(width / 640, height / 360)); }
 
 void Bounds::add(const Vec3& p) {
   if (empty()) {

@@ -102,7 +102,8 @@ struct Plot {
 };
 
 // A text panel in the image's top-right corner, as wide as the room right of the camera's viewport (when
-// there is some) with the title wrapped to it: a title, name/value rows, a legend and a plot.
+// there is some) with the title wrapped to it: a title, name/value rows, a legend, the scene's colour bar
+// and a plot. Rows that do not fit the image's height are left out from the last one up.
 struct Panel {
   std::string title;
   std::vector<std::pair<std::string, std::string>> rows;
@@ -119,10 +120,17 @@ struct Scene {
   Camera camera;
   std::optional<ColourBar> colour_bar;
   std::optional<Panel> panel;
+  // Where the panel's plot goes instead of in the panel, as fractions of the image (its box filling
+  // what the plot's title leaves).
+  std::optional<Viewport> plot_area;
   std::optional<double> time;  // s, shown in the top-left corner when set
 
   std::size_t triangle_count() const { return triangles.size() / 3; }
 };
+
+// The integer factor the renderer multiplies pixel sizes by: 1280 x 720 looks like 640 x 360 at twice
+// the resolution, and the bitmap font stays crisp.
+int ui_scale(int width, int height);
 
 // Axis-aligned bounds of a set of positions; empty() until one is added.
 struct Bounds {

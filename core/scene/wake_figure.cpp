@@ -23,12 +23,12 @@ AeroSnapshot after_one_beat(CaseSpec spec) {
   return snapshot;
 }
 
-Scene wake_figure_scene(const CaseSpec& spec, double aspect) {
+Scene wake_figure_scene(const CaseSpec& spec, int width_px, int height_px) {
   const AeroSnapshot snapshot = after_one_beat(spec);
   WingSceneOptions options;
   options.field = WingField::None;
   options.camera = camera_preset("front_underside", "wake figure");
-  options.aspect = aspect;
+  options.width_px = width_px, options.height_px = height_px;
   options.freestream = Freestream{spec.flow.speed, spec.flow.alpha, spec.flow.beta}.velocity();
   options.panel = Panel{"Fig. 5: wake after one wing beat (front underside view)", case_panel_rows(spec), {}, {}};
   WingSceneScaler scaler(options.field);

@@ -14,7 +14,7 @@ namespace flapsim::scene {
 // solver.
 AeroSnapshot after_one_beat(CaseSpec spec);
 
-// `aspect`: the image's width / height.
-Scene wake_figure_scene(const CaseSpec& spec, double aspect);
+// For an image of width_px x height_px.
+Scene wake_figure_scene(const CaseSpec& spec, int width_px, int height_px);
 
 }  // namespace flapsim::scene

@@ -156,8 +156,10 @@ double semispan(const WingSnapshot& w) {
   return (g.at(0, w.n_span) - g.at(0, 0)).norm();
 }
 
-// An x, y, z triad ahead of the root and the freestream arrow ahead of the right wing's mid-span.
-void add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSceneOptions& options) {
+// An x, y, z triad ahead of the root and the freestream arrow ahead of the right wing's mid-span; returns
+// their bounds (segments and labels' anchors), which the camera frames too.
+Bounds add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSceneOptions& options) {
+  const std::size_t first_segment = scene.segments.size(), first_label = scene.labels.size();
   const WingSnapshot& w = snapshot.wings.front();
   const double s = semispan(w);
   const Vec3 root = w.corners.front();
@@ -177,6 +179,10 @@ void add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingScene
     add_arrow(scene, start, start + 0.4 * s * direction, style::freestream, style::arrow_px);
     scene.labels.push_back({start, format("U = %.3g m/s", speed), style::freestream, {0, -4}});
   }
+  Bounds b;
+  for (std::size_t k = first_segment; k < scene.segments.size(); ++k) b.add(scene.segments[k].from), b.add(scene.segments[k].to);
+  for (std::size_t k = first_label; k < scene.labels.size(); ++k) b.add(scene.labels[k].anchor);
+  return b;
 }
 
 // Looks at the centre of `framing` from the orbit's direction, just far enough (times its distance) that
@@ -277,30 +283,31 @@ std::string field_title(WingField field) {
   return "";
 }
 
-Bounds wing_and_wake_bounds(const AeroSnapshot& snapshot) {
-  Bounds b;
-  for (const WingSnapshot& w : snapshot.wings) {
-    for (const Vec3& p : w.corners) b.add(p);
-    for (const Vec3& p : w.wake_nodes) b.add(p);
-  }
-  return b;
-}
-
 void WingSceneScaler::add(const AeroSnapshot& snapshot) {
   any_ = true;
   wake_magnitudes_.clear();
+  wake_nodes_.clear();
   for (const WingSnapshot& w : snapshot.wings) {
     const std::vector<double> v = field_values(w, field_);
     field_values_.insert(field_values_.end(), v.begin(), v.end());
     for (double g : w.wake_circulation) wake_magnitudes_.push_back(std::abs(g));
+    for (const Vec3& p : w.corners) wings_.add(p);
+    wake_nodes_.insert(wake_nodes_.end(), w.wake_nodes.begin(), w.wake_nodes.end());
   }
-  framing_ = wing_and_wake_bounds(snapshot);
 }
 
 WingSceneScales WingSceneScaler::scales() const {
   if (!any_) throw std::logic_error("WingSceneScaler::scales: no frame added");
   WingSceneScales s;
-  s.framing = framing_;
+  s.framing = wings_;
+  if (!wake_nodes_.empty()) {
+    std::array<std::vector<double>, 3> axes;
+    for (const Vec3& p : wake_nodes_)
+      for (int a = 0; a < 3; ++a) axes[a].push_back(p[a]);
+    Vec3 lo, hi;
+    for (int a = 0; a < 3; ++a) lo[a] = quantile(axes[a], 0.25), hi[a] = quantile(axes[a], 0.75);
+    s.framing.add(lo), s.framing.add(hi);
+  }
   std::vector<double> field = field_values_, wake = wake_magnitudes_;
   if (!field.empty()) s.field = {quantile(field, 0.01), quantile(field, 0.99)};
   if (!wake.empty()) s.wake = quantile(wake, 0.99);
@@ -316,7 +323,8 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   for (const WingSnapshot& w : snapshot.wings) add_wing(scene, w, options, field_map);
   for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
   if (options.body) add_body(scene, snapshot);
-  add_annotations(scene, snapshot, options);
+  Bounds framing = scales.framing;
+  framing.add(add_annotations(scene, snapshot, options));
 
   if (options.field != WingField::None) scene.colour_bar = field_map.bar(field_title(options.field));
   else if (options.wake_lines || options.wake_quads) scene.colour_bar = wake_map.bar("wake circulation (m^2/s)");
@@ -324,14 +332,19 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   Viewport viewport;
   if (options.panel) {
     Panel panel = *options.panel;
-    panel.rows.push_back({"time", format("%.4f s", snapshot.time)});
-    panel.rows.push_back({"step", std::to_string(snapshot.step)});
+    panel.rows.push_back({"time (step)", format("%.4f s", snapshot.time) + " (" + std::to_string(snapshot.step) + ")"});
     const std::vector<LegendEntry> entries = legend(options, scales);
     panel.legend.insert(panel.legend.end(), entries.begin(), entries.end());
+    viewport.right = kViewShareBesidePanel;  // the panel takes the rest
+    if (panel.plot) {
+      const double strip = std::min(0.5, kPlotStripPx * ui_scale(options.width_px, options.height_px) / options.height_px);
+      viewport.bottom = 1 - strip;
+      scene.plot_area = Viewport{0, viewport.bottom, viewport.right, 1};
+    }
     scene.panel = std::move(panel);
-    viewport.right = 0.6;  // the panel takes the rest
   }
-  scene.camera = orbit_camera(options.camera, scales.framing, options.aspect, viewport);
+  const double aspect = static_cast<double>(options.width_px) / options.height_px;
+  scene.camera = orbit_camera(options.camera, framing, aspect, viewport);
   return scene;
 }
 

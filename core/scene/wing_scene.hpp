@@ -47,22 +47,29 @@ struct WingSceneOptions {
   bool freestream_arrow = true;
   bool body = true;
   CameraOrbit camera = {40.0 * M_PI / 180.0, 25.0 * M_PI / 180.0, 1.0};  // = camera_preset("iso")
-  double aspect = 16.0 / 9.0;             // image width / height, to fit the view
+  int width_px = 1280, height_px = 720;  // the image's size: the view's aspect, the plot strip's height
   Vec3 freestream{1, 0, 0};               // V_inf in {i}, m/s: the arrow's direction and label
-  std::optional<Panel> panel;             // title, rows and plot from the caller; time and step rows added
+  std::optional<Panel> panel;             // title, rows and plot from the caller; a "time (step)" row added
 };
+
+// With a panel the 3-D view takes the left 56 % of the image and the panel the rest; a plot goes in a
+// strip under the view, kPlotStripPx (at UI scale 1) or at most half the image high.
+constexpr double kViewShareBesidePanel = 0.56;
+constexpr double kPlotStripPx = 130;
 
 // Colour ranges and the camera's framing of a whole animation.
 struct WingSceneScales {
   ColourRange field;  // of the options' field, in its display unit (Delta Cp; m^2/s; mm)
   double wake = 1;    // wake circulation limit, m^2/s: the diverging map spans [-wake, wake]
-  Bounds framing;     // wings and wake of the last frame
+  Bounds framing;     // the wings of every frame and the bulk of the last frame's wake
 };
 
 // Gathers the scales from the frames of an animation, in order. Ranges are the 1st to 99th percentile
 // of the field over every panel of every frame (the impulsive start's spike would otherwise wash out
 // the rest) and the 99th percentile of |circulation| over the last frame's wake (a shed ring keeps its
-// circulation, so the last wake holds every value shed).
+// circulation, so the last wake holds every value shed). The framing holds the wings' corners in every
+// frame and, per axis, the middle half (quartile to quartile) of the last frame's wake nodes: the wing stays large
+// and in view all the beat, while the far wake (and the odd node flung out by the roll-up) may leave it.
 class WingSceneScaler {
  public:
   explicit WingSceneScaler(WingField field) : field_(field) {}
@@ -73,7 +80,8 @@ class WingSceneScaler {
   WingField field_;
   std::vector<double> field_values_;
   std::vector<double> wake_magnitudes_;  // of the last frame
-  Bounds framing_;
+  std::vector<Vec3> wake_nodes_;         // of the last frame
+  Bounds wings_;                         // of every frame
   bool any_ = false;
 };
 
@@ -81,9 +89,6 @@ class WingSceneScaler {
 // in its display unit; empty for WingField::None. A rigid wing's deflection is all zeros.
 std::vector<double> field_values(const WingSnapshot& wing, WingField field);
 std::string field_title(WingField field);  // the colour bar's title, with the unit
-
-// Bounds of every wing's corners and wake nodes.
-Bounds wing_and_wake_bounds(const AeroSnapshot& snapshot);
 
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
 // (wake_rows+1) n_span + wake_rows (n_span+1) wake segments (each coloured by the mean circulation of the

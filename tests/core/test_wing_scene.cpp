@@ -103,9 +103,25 @@ TEST(WingScene, BoundsAreTheWingsCorners) {
   EXPECT_DOUBLE_EQ(b.hi.x(), 0.02);
   EXPECT_DOUBLE_EQ(b.lo.y(), -0.06);
   EXPECT_DOUBLE_EQ(b.hi.y(), 0.06);
-  const Bounds all = wing_and_wake_bounds(s);
-  EXPECT_DOUBLE_EQ(all.hi.x(), 0.045);
-  EXPECT_DOUBLE_EQ(all.lo.z(), -0.002);
+}
+
+// The framing holds the wings of every frame and the middle half of the last wake's nodes per axis, so
+// one node flung far away by the roll-up does not shrink the wing in the view.
+TEST(WingScene, FramingHoldsEveryFramesWingsAndTheBulkOfTheWake) {
+  AeroSnapshot first = two_wing_snapshot(), last = two_wing_snapshot();
+  for (WingSnapshot& w : first.wings)
+    for (Vec3& p : w.corners) p.z() += 0.01;  // the wings were up
+  last.wings[0].wake_nodes.back().x() = 50.0;
+  WingSceneScaler scaler(WingField::DeltaCp);
+  scaler.add(first);
+  scaler.add(last);
+  const Bounds f = scaler.scales().framing;
+  EXPECT_DOUBLE_EQ(f.hi.z(), 0.01);  // the first frame's wings
+  EXPECT_DOUBLE_EQ(f.lo.z(), -0.002);  // 24 wake nodes, 8 at each z: the first quartile (rank 6) is the lowest
+  EXPECT_DOUBLE_EQ(f.lo.x(), 0.0);
+  EXPECT_DOUBLE_EQ(f.hi.x(), 0.045);  // the last wake row, not the node at x = 50
+  EXPECT_DOUBLE_EQ(f.lo.y(), -0.06);
+  EXPECT_DOUBLE_EQ(f.hi.y(), 0.06);
 }
 
 TEST(WingScene, PanelsAndWakeLinesAreColouredByTheirCirculation) {
@@ -164,7 +180,7 @@ TEST(WingScene, ARigidWingsDeflectionIsZero) {
 TEST(WingScene, CameraPresetsLookFromWhereTheySay) {
   const AeroSnapshot s = two_wing_snapshot();
   WingSceneScales scales = scales_for(s, WingField::None);
-  WingSceneOptions o;
+  WingSceneOptions o = bare(WingField::None);  // the axes and arrow would widen the framing
   o.camera = camera_preset("front", "--camera");
   Camera c = wing_scene(s, o, scales).camera;
   EXPECT_LT(c.eye.x(), scales.framing.lo.x());  // from ahead
@@ -203,9 +219,18 @@ TEST(WingScene, PanelGetsTimeAndStepAndLeavesRoomBesideTheView) {
   o.panel = Panel{"moth", {{"frequency", "22.2 Hz"}}, {}, {}};
   const Scene scene = wing_scene(s, o, scales_for(s, WingField::DeltaCp));
   ASSERT_TRUE(scene.panel);
-  ASSERT_EQ(scene.panel->rows.size(), 3u);
-  EXPECT_EQ(scene.panel->rows[1], (std::pair<std::string, std::string>{"time", "0.0125 s"}));
-  EXPECT_EQ(scene.panel->rows[2], (std::pair<std::string, std::string>{"step", "5"}));
+  ASSERT_EQ(scene.panel->rows.size(), 2u);
+  EXPECT_EQ(scene.panel->rows[1], (std::pair<std::string, std::string>{"time (step)", "0.0125 s (5)"}));
   EXPECT_LT(scene.camera.viewport.right, 1.0);
+  EXPECT_DOUBLE_EQ(scene.camera.viewport.bottom, 1.0);
+  EXPECT_FALSE(scene.plot_area);
+  // A plot goes in a strip under the view: 130 px of 720 at UI scale 2, 260 / 720 of the height.
+  o.panel->plot = Plot{"force", {}, std::nullopt};
+  const Scene with_plot = wing_scene(s, o, scales_for(s, WingField::DeltaCp));
+  ASSERT_TRUE(with_plot.plot_area);
+  EXPECT_NEAR(with_plot.camera.viewport.bottom, 1.0 - 260.0 / 720.0, 1e-12);
+  EXPECT_DOUBLE_EQ(with_plot.plot_area->top, with_plot.camera.viewport.bottom);
+  EXPECT_DOUBLE_EQ(with_plot.plot_area->right, with_plot.camera.viewport.right);
+  EXPECT_DOUBLE_EQ(with_plot.plot_area->bottom, 1.0);
   EXPECT_DOUBLE_EQ(wing_scene(s, WingSceneOptions{}, scales_for(s, WingField::DeltaCp)).camera.viewport.right, 1.0);
 }

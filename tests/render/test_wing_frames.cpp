@@ -45,7 +45,7 @@ class WingFrames : public ::testing::Test {
 }  // namespace
 
 TEST_F(WingFrames, WakeFigureAfterOneBeat) {
-  const scene::Scene s = scene::wake_figure_scene(coarse_moth(), double(kWidth) / kHeight);
+  const scene::Scene s = scene::wake_figure_scene(coarse_moth(), kWidth, kHeight);
   EXPECT_TRUE(matches_capture(renderer().render(s), "wake_figure_moth", renderer().context().description()));
 }
 
@@ -63,7 +63,7 @@ TEST_F(WingFrames, MidRunFrameWithPanels) {
     rows.push_back({frames[k].step, frames[k].time, frames[k].totals});
   }
   scene::WingSceneOptions options;
-  options.aspect = double(kWidth) / kHeight;
+  options.width_px = kWidth, options.height_px = kHeight;
   options.freestream = solver.config().freestream.velocity();
   options.panel = scene::Panel{spec.name, scene::case_panel_rows(spec), {}, scene::force_history_plot(rows)};
   options.panel->plot->cursor_x = frames[shown].time;
