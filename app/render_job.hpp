@@ -17,7 +17,7 @@ struct RenderRequest {
   std::string field = "delta_cp";    // scene::wing_field_names()
   std::string camera = "iso";        // scene::camera_preset_names()
   std::optional<double> azimuth_deg, elevation_deg;  // override the preset's
-  double distance = 1;               // times the distance that frames the last frame's wings and wake
+  double distance = 1;               // times the distance that frames the wings and the wake's bulk
   bool panels = true;                // the ImGui panel (case, time, step, force history)
   bool wake = true;                  // the wake lattice
   std::string gl = "auto";           // osmesa, egl or auto

@@ -1,6 +1,7 @@
 // The scene's 2-D parts drawn with Dear ImGui over the 3-D image: labels at their anchors' image
-// positions, the panel (title, rows, legend) in the top-right corner, the colour bar in the bottom-right
-// corner and the time in the top-left. No platform backend: the display size and a fixed time step are
+// positions, the panel (title, rows, legend, colour bar, plot) in the top-right corner fitted to the
+// image's height, the plot in the scene's plot area when it has one, the colour bar in the bottom-right
+// corner when there is no panel, and the time in the top-left. No platform backend: the display size and a fixed time step are
 // set by hand, the font is ImGui's built-in ProggyClean and nothing is saved (no imgui.ini), so the same
 // scene gives the same pixels.
 #pragma once
