@@ -21,7 +21,7 @@ namespace flapsim::app {
 
 int draw_figures(const FiguresRequest& request) {
   const Dimensions size = parse_image_size(request.size);
-  const FigureOptions options = parse_figure_options(request.lattice);
+  const FigureOptions options = parse_figure_options(request.lattice, size);
   const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");
   StagedOutput output(request.output_dir);
   try {
@@ -58,8 +58,7 @@ int draw_figures(const FiguresRequest& request) {
 #else
 
 int draw_figures(const FiguresRequest& request) {
-  parse_image_size(request.size);
-  parse_figure_options(request.lattice);
+  parse_figure_options(request.lattice, parse_image_size(request.size));
   throw Unavailable("figures need the renderer, and this flapsim was built without it (FLAPSIM_WITH_RENDER=OFF)");
 }
 

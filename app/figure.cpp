@@ -66,9 +66,9 @@ Dimensions parse_image_size(const std::string& text) {
   return size;
 }
 
-FigureOptions parse_figure_options(const std::string& lattice) {
+FigureOptions parse_figure_options(const std::string& lattice, Dimensions size) {
   const Dimensions panels = parse_dimensions(lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
-  return {panels.first, panels.second};
+  return {panels.first, panels.second, size.first, size.second};
 }
 
 #if FLAPSIM_WITH_RENDER
@@ -101,7 +101,7 @@ int render_figure(const FigureRequest& request, const FigureEntry& figure, Dimen
 int draw_figure(const FigureRequest& request) {
   const FigureEntry& figure = find_figure(request.name);
   const Dimensions size = parse_image_size(request.size);
-  const FigureOptions options = parse_figure_options(request.lattice);
+  const FigureOptions options = parse_figure_options(request.lattice, size);
   try {
 #if FLAPSIM_WITH_RENDER
     return render_figure(request, figure, size, options);

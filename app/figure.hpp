@@ -16,6 +16,7 @@ namespace flapsim::app {
 // What the scene builders read from the command line, validated.
 struct FigureOptions {
   int lattice_chordwise = 8, lattice_spanwise = 16;  // the mesh figure's aerodynamic lattice
+  int width_px = 1280, height_px = 720;              // the image (figures that lay out by pixels)
 };
 
 struct FigureEntry {
@@ -46,8 +47,8 @@ struct Dimensions {
 Dimensions parse_dimensions(const std::string& text, const std::string& option, const std::string& form);
 // --size: WIDTHxHEIGHT, each 1 to 8192 with the renderer (InputError naming --size otherwise).
 Dimensions parse_image_size(const std::string& text);
-// --lattice: NCxNS.
-FigureOptions parse_figure_options(const std::string& lattice);
+// --lattice: NCxNS; the image size as parsed by parse_image_size.
+FigureOptions parse_figure_options(const std::string& lattice, Dimensions size);
 
 // A capability this build or machine lacks: the app says why and exits with kExitUnavailable.
 struct Unavailable : std::runtime_error {

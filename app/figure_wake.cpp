@@ -5,8 +5,9 @@
 
 namespace flapsim::app {
 
-scene::Scene wake_figure(const FigureOptions&) {
-  return scene::wake_figure_scene(load_case(asset_path("cases/manduca_forced.toml")), 16.0 / 9.0);
+scene::Scene wake_figure(const FigureOptions& options) {
+  return scene::wake_figure_scene(load_case(asset_path("cases/manduca_forced.toml")), options.width_px,
+                                  options.height_px);
 }
 
 }  // namespace flapsim::app
