@@ -5,6 +5,9 @@ target_link_libraries(flapsim PRIVATE flapsim_core CLI11::CLI11)
 if(FLAPSIM_WITH_RENDER)
   target_link_libraries(flapsim PRIVATE flapsim_render)
   target_compile_definitions(flapsim PRIVATE FLAPSIM_WITH_RENDER=1)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # `flapsim view`'s server
+  target_link_libraries(flapsim PRIVATE PkgConfig::HTTPLIB)
 endif()
 # The program sits at the top of the build tree: build/flapsim.
 set_target_properties(flapsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -21,5 +21,6 @@ void register_figure_command(CLI::App& app, Action& action);
 void register_check_command(CLI::App& app, Action& action);  // app/cmd_check.cpp
 void register_run_command(CLI::App& app, Action& action);    // app/cmd_run.cpp
 void register_modes_command(CLI::App& app, Action& action);  // app/cmd_modes.cpp
+void register_view_command(CLI::App& app, Action& action);   // app/cmd_view.cpp
 
 }  // namespace flapsim::app

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "app/dimensions.hpp"
 #include "core/common/errors.hpp"
 
 #if FLAPSIM_WITH_RENDER
@@ -20,26 +21,6 @@
 
 namespace flapsim::app {
 namespace {
-
-// "<a>x<b>": an image's width and height or a lattice's chordwise and spanwise panels.
-struct Dimensions {
-  int first, second;
-};
-
-// Throws InputError "<option>: expected <form> ..." unless `text` is "<a>x<b>" with a, b positive integers.
-Dimensions parse_dimensions(const std::string& text, const std::string& option, const std::string& form) {
-  const std::size_t x = text.find('x');
-  auto number = [&](std::string_view part) {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
-    return (ec == std::errc() && end == part.data() + part.size() && value > 0) ? value : 0;
-  };
-  const int a = x == std::string::npos ? 0 : number(std::string_view(text).substr(0, x));
-  const int b = x == std::string::npos ? 0 : number(std::string_view(text).substr(x + 1));
-  if (a <= 0 || b <= 0)
-    throw InputError(option + ": expected " + form + " with two positive whole numbers, got '" + text + "'");
-  return {a, b};
-}
 
 void check_name(const std::string& name) {
   const auto& names = figure_names();

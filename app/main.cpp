@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   register_check_command(app, action);
   register_run_command(app, action);
   register_modes_command(app, action);
+  register_view_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

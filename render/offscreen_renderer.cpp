@@ -39,7 +39,9 @@ OffscreenRenderer::OffscreenRenderer(GlBackend backend, int width, int height)
 // Members go in reverse order: the GL objects before the context that owns them.
 OffscreenRenderer::~OffscreenRenderer() = default;
 
-Image OffscreenRenderer::render(const scene::Scene& scene) {
+Image OffscreenRenderer::render(const scene::Scene& scene) { return render(scene, {}); }
+
+Image OffscreenRenderer::render(const scene::Scene& scene, const std::function<void()>& draw_over) {
   framebuffer_->bind();
   const scene::Colour& bg = scene.background;
   glClearColor(bg.r, bg.g, bg.b, bg.a);
@@ -49,6 +51,7 @@ Image OffscreenRenderer::render(const scene::Scene& scene) {
   painter_->draw(scene, view, height_, static_cast<float>(ui_scale_));
   glViewport(0, 0, width_, height_);
   overlay_->draw(scene, view, width_, height_);
+  if (draw_over) draw_over();
   return framebuffer_->read_pixels();
 }
 

@@ -7,6 +7,7 @@
 // current context are global.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,9 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   Image render(const scene::Scene& scene);
+  // The same, with `draw_over` called after the overlay, before the pixels are read: more GL drawing
+  // over the whole image (the interactive session's panels).
+  Image render(const scene::Scene& scene, const std::function<void()>& draw_over);
 
   const GlContext& context() const { return *context_; }
   int width() const { return width_; }

@@ -133,6 +133,7 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
       }
       summary.rows.push_back(row);
       beat_rows.push_back(beat);
+      if (options.on_snapshot) options.on_snapshot(snapshot);
       if (options.on_step) options.on_step(k + 1);
     }
   } catch (const NumericalError& e) {

@@ -24,6 +24,7 @@ struct CaseRunOptions {
   bool snapshots = true;                      // write snapshots.bin
   int threads = 1;                            // recorded in the summary (the caller sets OpenMP's)
   std::function<void(int steps_done)> on_step;  // called after every committed step
+  std::function<void(const AeroSnapshot&)> on_snapshot;  // each committed step's state, before on_step
   int fault_step = -1;  // testing aid: the loads of this step are made NaN, as a blow-up would make them
 };
 

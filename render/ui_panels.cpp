@@ -1,0 +1,322 @@
+#include "render/ui_panels.hpp"
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "core/ui/session_scene.hpp"
+
+namespace flapsim::render {
+namespace {
+
+constexpr float kDeltaTime = 1.0f / 60.0f;
+constexpr double kOrbitDegPerPixel = 0.4;  // at UI scale 1
+constexpr double kZoomPerWheelStep = 1.1;
+
+// DOM KeyboardEvent.key names of the keys ImGui's widgets use; io.KeysDown is indexed by ImGuiKey.
+int imgui_key(const std::string& name) {
+  static const std::pair<const char*, ImGuiKey> keys[] = {
+      {"Tab", ImGuiKey_Tab},           {"ArrowLeft", ImGuiKey_LeftArrow}, {"ArrowRight", ImGuiKey_RightArrow},
+      {"ArrowUp", ImGuiKey_UpArrow},   {"ArrowDown", ImGuiKey_DownArrow}, {"PageUp", ImGuiKey_PageUp},
+      {"PageDown", ImGuiKey_PageDown}, {"Home", ImGuiKey_Home},           {"End", ImGuiKey_End},
+      {"Insert", ImGuiKey_Insert},     {"Delete", ImGuiKey_Delete},       {"Backspace", ImGuiKey_Backspace},
+      {" ", ImGuiKey_Space},           {"Enter", ImGuiKey_Enter},         {"Escape", ImGuiKey_Escape},
+      {"a", ImGuiKey_A},               {"c", ImGuiKey_C},                 {"v", ImGuiKey_V},
+      {"x", ImGuiKey_X},               {"y", ImGuiKey_Y},                 {"z", ImGuiKey_Z}};
+  for (const auto& [dom, key] : keys)
+    if (name == dom) return key;
+  return -1;
+}
+
+// Records the last item's rectangle under its label.
+void note(Layout& layout, const char* label) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  layout[label] = {lo.x, lo.y, hi.x, hi.y};
+}
+
+bool slider(Layout& layout, const char* label, double* value, double lo, double hi, const char* format, bool enabled = true,
+            ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp) {
+  if (!enabled) ImGui::BeginDisabled();
+  const float frame_width = ImGui::CalcItemWidth();
+  const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, value, &lo, &hi, format, flags);
+  const ImVec2 at = ImGui::GetItemRectMin(), end = ImGui::GetItemRectMax();
+  layout[label] = {at.x, at.y, at.x + frame_width, end.y};  // the slider's frame, not its label
+  if (!enabled) ImGui::EndDisabled();
+  return changed;
+}
+
+bool button(Layout& layout, const char* label) {
+  const bool pressed = ImGui::Button(label);
+  note(layout, label);
+  return pressed;
+}
+
+bool checkbox(Layout& layout, const char* label, bool* value) {
+  const bool changed = ImGui::Checkbox(label, value);
+  note(layout, label);
+  return changed;
+}
+
+// Slider range around the case's own value: [lo_factor, hi_factor] times it (at least [0, 1] when 0).
+std::pair<double, double> around(double base, double lo_factor, double hi_factor) {
+  return base > 0 ? std::pair{lo_factor * base, hi_factor * base} : std::pair{0.0, 1.0};
+}
+
+void case_section(Layout& layout, ui::CaseParameters& p, const SessionStatus& s) {
+  const ui::CaseParameters& b = s.base;
+  const ui::ParameterAvailability& a = s.available;
+  auto [f_lo, f_hi] = around(b.frequency_hz, 0.25, 2.0);
+  slider(layout, "frequency (Hz)", &p.frequency_hz, f_lo, f_hi, "%.2f", a.frequency);
+  slider(layout, "flap amp. (deg)", &p.flap_amplitude_deg, 0.0, std::min(2.0 * b.flap_amplitude_deg, 89.0), "%.1f", a.flap);
+  slider(layout, "pitch amp. (deg)", &p.pitch_amplitude_deg, 0.0, std::min(2.0 * b.pitch_amplitude_deg, 89.0), "%.1f", a.pitch);
+  slider(layout, "twist amp. (deg)", &p.twist_amplitude_deg, 0.0, std::min(2.0 * b.twist_amplitude_deg, 89.0), "%.1f", a.twist);
+  auto [u_lo, u_hi] = around(b.speed, 0.25, 3.0);
+  slider(layout, "speed (m/s)", &p.speed, u_lo, u_hi, "%.2f");
+  auto [k_lo, k_hi] = around(b.stiffness_factor, 0.01, 10.0);
+  slider(layout, "stiffness factor", &p.stiffness_factor, k_lo, k_hi, "%.3g", a.structure,
+         ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+
+  static const char* wake_names[] = {"none", "prescribed", "free"};
+  int wake = static_cast<int>(p.wake);
+  if (ImGui::Combo("wake model", &wake, wake_names, 3)) p.wake = static_cast<WakeModel>(wake);
+  note(layout, "wake model");
+
+  if (!a.structure) ImGui::BeginDisabled();
+  int wing = p.wing == WingCondition::Free ? 1 : 0;
+  ImGui::RadioButton("forced wing", &wing, 0);
+  note(layout, "forced wing");
+  ImGui::SameLine();
+  ImGui::RadioButton("free wing", &wing, 1);
+  note(layout, "free wing");
+  p.wing = wing == 1 ? WingCondition::Free : WingCondition::Forced;
+  if (!a.structure) ImGui::EndDisabled();
+}
+
+void run_section(Layout& layout, const SessionStatus& s, UiRequests& requests) {
+  const ui::RunProgress& r = s.run;
+  char text[96];
+  std::snprintf(text, sizeof text, "run %d: %s %d/%d", r.generation, ui::state_name(r.state), r.steps_done, r.steps);
+  const float fraction = r.steps > 0 ? static_cast<float>(r.steps_done) / r.steps : 0.0f;
+  ImGui::ProgressBar(fraction, ImVec2(-1, 0), text);
+  if (r.state == ui::RunProgress::State::Failed) ImGui::TextWrapped("%s", r.message.c_str());
+  if (button(layout, "re-run")) requests.rerun = true;
+}
+
+void time_section(Layout& layout, ui::Playback& p, const SessionStatus& s) {
+  if (button(layout, p.playing ? "pause" : "play")) p.playing = !p.playing;
+  ImGui::SameLine();
+  if (button(layout, "|<")) p.time = 0;
+  slider(layout, "time (s)", &p.time, 0.0, std::max(s.end_time, 1e-9), "%.4f");
+  slider(layout, "beats / s", &p.beats_per_second, 0.05, 4.0, "%.2f", true,
+         ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+  if (!s.readout.empty()) ImGui::TextUnformatted(s.readout.c_str());
+}
+
+void draw_section(Layout& layout, ui::DrawOptions& d, const SessionStatus& s) {
+  static const char* field_names[] = {"delta Cp", "circulation", "deflection"};
+  int field = static_cast<int>(d.field);
+  if (ImGui::Combo("field", &field, field_names, 3)) d.field = static_cast<ui::Field>(field);
+  note(layout, "field");
+  checkbox(layout, "show wake", &d.wake);
+  ImGui::SameLine();
+  checkbox(layout, "panel edges", &d.panel_edges);
+  if (s.modes.empty()) ImGui::BeginDisabled();
+  checkbox(layout, "mode shapes", &d.modes);
+  if (!s.modes.empty()) {
+    d.mode = std::clamp(d.mode, 0, static_cast<int>(s.modes.size()) - 1);
+    if (ImGui::BeginCombo("mode", s.modes[d.mode].c_str())) {
+      for (int k = 0; k < static_cast<int>(s.modes.size()); ++k)
+        if (ImGui::Selectable(s.modes[k].c_str(), k == d.mode)) d.mode = k;
+      ImGui::EndCombo();
+    }
+    slider(layout, "mode scale", &d.mode_scale, 0.01, 0.5, "%.2f");
+  }
+  if (s.modes.empty()) ImGui::EndDisabled();
+}
+
+void camera_section(Layout& layout, ui::Orbit& o) {
+  slider(layout, "azimuth (deg)", &o.azimuth_deg, 0.0, 360.0, "%.0f");
+  slider(layout, "elevation (deg)", &o.elevation_deg, ui::kMinElevationDeg, ui::kMaxElevationDeg, "%.0f");
+  slider(layout, "zoom", &o.zoom, ui::kMinZoom, ui::kMaxZoom, "%.2f", true, ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+}
+
+void save_section(Layout& layout, const SessionStatus& s, UiRequests& requests) {
+  if (button(layout, "frame")) requests.save_frame = true;
+  ImGui::SameLine();
+  if (button(layout, "PNG sequence")) requests.save_sequence = true;
+  ImGui::SameLine();
+  if (!s.video) ImGui::BeginDisabled();
+  if (button(layout, "MP4")) requests.save_video = true;
+  if (!s.video) ImGui::EndDisabled();
+  if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+}
+
+}  // namespace
+
+UiPanels::UiPanels(int width, int height, int ui_scale) : width_(width), height_(height), ui_scale_(ui_scale) {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  context_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(context_);  // CreateContext makes it current only when there is none
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.LogFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DeltaTime = kDeltaTime;
+  for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeyMap[k] = k;
+  ImFontConfig font;
+  font.SizePixels = 13.0f * ui_scale;
+  io.Fonts->AddFontDefault(&font);
+  unsigned char* pixels = nullptr;
+  int w = 0, h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // builds the atlas; the painter uploads it
+  ImGui::StyleColorsLight();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0;
+  style.FrameRounding = 2;
+  style.Colors[ImGuiCol_WindowBg].w = 0.94f;
+  style.ScaleAllSizes(static_cast<float>(ui_scale));
+  ImGui::SetCurrentContext(previous);
+}
+
+UiPanels::~UiPanels() { ImGui::DestroyContext(context_); }
+
+ImDrawData* UiPanels::draw_data() const {
+  ImGui::SetCurrentContext(context_);
+  return ImGui::GetDrawData();
+}
+
+void UiPanels::frame(ui::UiState& state, const SessionStatus& status, UiRequests& requests) {
+  ImGui::NewFrame();
+  layout_.clear();
+  const float panel_width = static_cast<float>(ui::kPanelWidthFraction * width_);
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(panel_width, static_cast<float>(height_)), ImGuiCond_Always);
+  ImGui::Begin("##session", nullptr,
+               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::PushItemWidth(0.45f * panel_width);
+  ImGui::TextWrapped("%s", status.case_name.c_str());
+  ImGui::Separator();
+  case_section(layout_, state.parameters, status);
+  run_section(layout_, status, requests);
+  ImGui::Separator();
+  time_section(layout_, state.playback, status);
+  ImGui::Separator();
+  draw_section(layout_, state.draw, status);
+  ImGui::Separator();
+  camera_section(layout_, state.orbit);
+  ImGui::Separator();
+  save_section(layout_, status, requests);
+  ImGui::PopItemWidth();
+  ImGui::End();
+  ImGui::Render();
+  ++frames_;
+  position_seen_ = true;
+}
+
+void UiPanels::pointer(const ui::InputEvent& e, ui::UiState& state, const SessionStatus& status, UiRequests& requests) {
+  ImGuiIO& io = ImGui::GetIO();
+  using Type = ui::InputEvent::Type;
+  if (orbiting_ && e.type != Type::Wheel) {
+    const double step = kOrbitDegPerPixel / ui_scale_;
+    state.orbit.azimuth_deg -= step * (e.x - last_x_);
+    state.orbit.elevation_deg += step * (e.y - last_y_);
+    state.orbit = ui::clamped(state.orbit);
+    last_x_ = e.x;
+    last_y_ = e.y;
+    if (e.type == Type::PointerUp && e.button == 0) orbiting_ = false;
+    return;
+  }
+  const ImVec2 at(static_cast<float>(e.x), static_cast<float>(e.y));
+  if (at.x != io.MousePos.x || at.y != io.MousePos.y) {
+    io.MousePos = at;
+    position_seen_ = false;
+  }
+  if (e.type == Type::PointerMove) return;
+  // ImGui finds what is under the pointer in a frame: a press, release or wheel needs the position seen.
+  if (!position_seen_) frame(state, status, requests);
+  const int button = e.button == 2 ? 1 : e.button == 1 ? 2 : 0;  // DOM order to ImGui's
+  switch (e.type) {
+    case Type::PointerDown:
+      if (e.button == 0 && !io.WantCaptureMouse) {
+        orbiting_ = true;
+        last_x_ = e.x;
+        last_y_ = e.y;
+        return;
+      }
+      io.MouseDown[button] = true;
+      frame(state, status, requests);
+      break;
+    case Type::PointerUp:
+      io.MouseDown[button] = false;
+      frame(state, status, requests);
+      break;
+    case Type::Wheel:
+      if (io.WantCaptureMouse) {
+        io.MouseWheel = static_cast<float>(e.wheel_y);
+        io.MouseWheelH = static_cast<float>(e.wheel_x);
+        frame(state, status, requests);
+      } else {
+        state.orbit.zoom *= std::pow(kZoomPerWheelStep, e.wheel_y);
+        state.orbit = ui::clamped(state.orbit);
+      }
+      break;
+    default: break;
+  }
+}
+
+PanelResult UiPanels::update(const ui::UiState& state, const SessionStatus& status,
+                             const std::vector<ui::InputEvent>& events) {
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  PanelResult result{state, {}};
+  using Type = ui::InputEvent::Type;
+  for (const ui::InputEvent& e : events) {
+    switch (e.type) {
+      case Type::Key: {
+        io.KeyCtrl = e.ctrl;
+        io.KeyShift = e.shift;
+        io.KeyAlt = e.alt;
+        const int key = imgui_key(e.key);
+        if (key < 0) break;
+        io.KeysDown[key] = e.down;
+        frame(result.state, status, result.requests);
+        break;
+      }
+      case Type::Text:
+        io.AddInputCharactersUTF8(e.text.c_str());
+        frame(result.state, status, result.requests);
+        break;
+      default: pointer(e, result.state, status, result.requests); break;
+    }
+  }
+  frame(result.state, status, result.requests);
+  return result;
+}
+
+UiPanelsPainter::UiPanelsPainter(const UiPanels& panels) : panels_(panels) {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(panels.context());
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core") || !ImGui_ImplOpenGL3_CreateDeviceObjects()) {
+    ImGui::SetCurrentContext(previous);
+    throw std::runtime_error("Dear ImGui's OpenGL 3 backend did not initialise for the session's panels");
+  }
+  ImGui::SetCurrentContext(previous);
+}
+
+UiPanelsPainter::~UiPanelsPainter() {
+  ImGui::SetCurrentContext(panels_.context());
+  ImGui_ImplOpenGL3_Shutdown();
+}
+
+void UiPanelsPainter::draw() const {
+  ImDrawData* data = panels_.draw_data();
+  if (data) ImGui_ImplOpenGL3_RenderDrawData(data);
+}
+
+}  // namespace flapsim::render

@@ -1,0 +1,98 @@
+// The interactive session's panels, Dear ImGui widgets that edit a UiState: case parameters (sliders, the
+// wake model combo, forced/free wing), the run's progress and a re-run button, play/pause and a time slider,
+// what is drawn, the camera, and the save buttons. Input events from the browser feed ImGui's IO; a drag
+// or wheel outside the panels orbits or zooms the camera. Deterministic like the overlay: a fixed time
+// step, ProggyClean at 13 * ui_scale px, no imgui.ini. UiPanels needs no GL (tests drive it without
+// pixels); UiPanelsPainter draws its frame into the bound framebuffer.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/ui/input_event.hpp"
+#include "core/ui/run_controller.hpp"
+#include "core/ui/ui_state.hpp"
+
+struct ImGuiContext;
+struct ImDrawData;
+
+namespace flapsim::render {
+
+// What the panels show but do not change.
+struct SessionStatus {
+  std::string case_name;
+  ui::CaseParameters base;  // the case file's own parameters: the sliders' ranges are around them
+  ui::ParameterAvailability available;
+  ui::RunProgress run;
+  double end_time = 0;  // s, the last simulated time so far
+  std::vector<std::string> modes;  // "1st bending, 19.3 Hz", ... (empty: no [structure])
+  bool video = false;   // whether an MP4 can be written
+  std::string message;  // the outcome of the last save, or an error to show
+  std::string readout;  // a line about the current snapshot (forces)
+};
+
+// Button presses the session acts on.
+struct UiRequests {
+  bool rerun = false, save_frame = false, save_sequence = false, save_video = false;
+};
+
+// Where a widget was drawn in the last frame, image pixels: for tests and scripted pointer input.
+struct WidgetRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float centre_x() const { return 0.5f * (x0 + x1); }
+  float centre_y() const { return 0.5f * (y0 + y1); }
+};
+using Layout = std::map<std::string, WidgetRect>;  // by the widget's label
+
+struct PanelResult {
+  ui::UiState state;
+  UiRequests requests;
+};
+
+class UiPanels {
+ public:
+  UiPanels(int width, int height, int ui_scale);
+  ~UiPanels();
+  UiPanels(const UiPanels&) = delete;
+  UiPanels& operator=(const UiPanels&) = delete;
+
+  // Feeds `events` to ImGui in order, building as many frames as it takes for each press and release to be
+  // seen (ImGui 1.86 reads the button state once a frame), then one more: the frame to draw. A left-button
+  // drag that starts outside the panels orbits the camera; the wheel there zooms.
+  PanelResult update(const ui::UiState& state, const SessionStatus& status, const std::vector<ui::InputEvent>& events);
+
+  ImDrawData* draw_data() const;  // of the last frame built
+  ImGuiContext* context() const { return context_; }
+  int frames_built() const { return frames_; }
+  const Layout& layout() const { return layout_; }
+
+ private:
+  void frame(ui::UiState& state, const SessionStatus& status, UiRequests& requests);
+  void pointer(const ui::InputEvent& e, ui::UiState& state, const SessionStatus& status, UiRequests& requests);
+
+  ImGuiContext* context_ = nullptr;
+  int width_, height_, ui_scale_;
+  int frames_ = 0;
+  Layout layout_;
+  bool orbiting_ = false;       // a camera drag is in progress
+  bool position_seen_ = false;  // a frame was built since the pointer last moved
+  double last_x_ = 0, last_y_ = 0;
+};
+
+// With a current GL context: the GL objects for drawing UiPanels' frames.
+class UiPanelsPainter {
+ public:
+  explicit UiPanelsPainter(const UiPanels& panels);
+  ~UiPanelsPainter();
+  UiPanelsPainter(const UiPanelsPainter&) = delete;
+  UiPanelsPainter& operator=(const UiPanelsPainter&) = delete;
+
+  // Draws the panels' last frame into the bound framebuffer.
+  void draw() const;
+
+ private:
+  const UiPanels& panels_;
+};
+
+}  // namespace flapsim::render

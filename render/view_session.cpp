@@ -1,0 +1,209 @@
+#include "render/view_session.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/common/errors.hpp"
+#include "core/model/wing_model.hpp"
+
+namespace flapsim::render {
+namespace {
+
+constexpr double kCaptionedViewRight = 0.74;
+
+std::string force_readout(const AeroSnapshot& s) {
+  char text[96];
+  // Vertical force = +z_i, horizontal = x_i (thrust is -x_i), CONVENTIONS.
+  std::snprintf(text, sizeof text, "step %d  F_vert %.2f mN  F_horiz %.2f mN", s.step, 1e3 * s.totals.force_i.z(),
+                1e3 * s.totals.force_i.x());
+  return text;
+}
+
+bool ready(const std::shared_future<std::shared_ptr<const ui::ModeSet>>& f) {
+  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
+}  // namespace
+
+ViewSession::ViewSession(CaseSpec base, const ViewOptions& options)
+    : base_(std::move(base)), spec_(base_), options_(options), runs_(options.scratch_dir),
+      renderer_(options.backend, options.width, options.height),
+      panels_(options.width, options.height, renderer_.ui_scale()), painter_(panels_) {
+  base_parameters_ = ui::parameters_of(base_);
+  available_ = ui::availability_of(base_);
+  state_.parameters = base_parameters_;
+  scene_frame_ = ui::scene_frame(spec_);
+  runs_.start(spec_);
+  start_mode_search();
+}
+
+ViewSession::~ViewSession() { end_recording(false); }
+
+void ViewSession::start_mode_search() {
+  if (!spec_.structure) return;
+  const StructureOptions structure = *spec_.structure;
+  modes_ = std::async(std::launch::async, [structure] {
+             return std::shared_ptr<const ui::ModeSet>(
+                 std::make_shared<ui::ModeSet>(ui::find_modes(load_wing_model(structure.model_or_moth()), structure)));
+           }).share();
+}
+
+double ViewSession::period() const {
+  return spec_.motion.periodic() ? spec_.motion.period() : std::numeric_limits<double>::infinity();
+}
+
+bool ViewSession::restart(const ui::CaseParameters& parameters) {
+  try {
+    CaseSpec next = ui::with_parameters(base_, parameters);
+    const bool stiffness_changed = parameters.stiffness_factor != state_.parameters.stiffness_factor;
+    scene_frame_ = ui::scene_frame(next);
+    spec_ = std::move(next);
+    state_.parameters = parameters;
+    runs_.start(spec_);
+    if (stiffness_changed) start_mode_search();
+    message_.clear();
+    return true;
+  } catch (const InputError& e) {
+    message_ = e.what();  // the parameters stay as they were
+    return false;
+  }
+}
+
+bool ViewSession::change(const ui::UiState& next, const UiRequests& requests) {
+  const ui::CaseParameters parameters = next.parameters;
+  ui::UiState kept = next;
+  kept.parameters = state_.parameters;
+  state_ = kept;
+  bool accepted = true;
+  if (parameters != state_.parameters) accepted = restart(parameters);
+  else if (requests.rerun) runs_.start(spec_);
+  if (requests.save_frame) save_frame();
+  if (requests.save_sequence) save_sequence();
+  return accepted;
+}
+
+void ViewSession::apply(const nlohmann::json& settings, const std::string& where) {
+  ui::UiState next = state_;
+  ui::apply_settings(next, settings, where);
+  if (!change(next, {})) throw InputError(where, 0, message_);
+}
+
+std::filesystem::path ViewSession::save_frame() {
+  std::filesystem::create_directories(options_.output_dir);
+  char name[32];
+  std::snprintf(name, sizeof name, "frame-%04d.png", saved_frames_++);
+  const std::filesystem::path path = options_.output_dir / name, partial = path.string() + ".partial";
+  write_png(last_, partial);
+  std::filesystem::rename(partial, path);
+  message_ = "saved " + path.string();
+  return path;
+}
+
+void ViewSession::save_sequence() {
+  end_recording(false);
+  char name[32];
+  std::snprintf(name, sizeof name, "sequence-%04d", saved_sequences_++);
+  recording_dir_ = options_.output_dir / name;
+  recording_ = std::make_unique<PngSequenceSink>(recording_dir_);
+  state_.playback.time = 0;
+  message_ = "saving " + recording_dir_.string();
+}
+
+void ViewSession::end_recording(bool keep) {
+  if (!recording_) return;
+  if (keep) {
+    recording_->finish();
+    message_ = "saved " + std::to_string(recording_->frames()) + " frames in " + recording_dir_.string();
+  }
+  recording_.reset();  // unfinished: removed
+}
+
+void ViewSession::settle() {
+  while (!runs_.wait(std::chrono::seconds(1))) {
+  }
+  if (modes_.valid()) modes_.wait();
+}
+
+bool ViewSession::animating() const {
+  return state_.playback.playing || runs_.progress().busy() || recording_ || state_.draw.modes ||
+         (modes_.valid() && !ready(modes_));
+}
+
+SessionStatus ViewSession::status() const {
+  SessionStatus s;
+  s.case_name = base_.name;
+  s.base = base_parameters_;
+  s.available = available_;
+  s.run = runs_.progress();
+  s.end_time = runs_.end_time();
+  if (ready(modes_)) {
+    try {
+      for (const Mode& m : modes_.get()->modes) s.modes.push_back(ui::mode_title(m));
+    } catch (const std::exception&) {  // the message is shown once current_scene() finds it
+    }
+  }
+  s.message = message_;
+  if (const auto snap = runs_.snapshot_at(state_.playback.time)) s.readout = force_readout(*snap);
+  return s;
+}
+
+scene::Scene ViewSession::current_scene() {
+  scene::Scene s = drawn_scene();
+  if (!caption_.empty()) {
+    s.camera.viewport.right = kCaptionedViewRight;  // room on the right for the caption's panel
+    if (!s.panel) s.panel.emplace();
+    s.panel->title = s.panel->title.empty() ? caption_ : caption_ + "\n" + s.panel->title;
+  }
+  return s;
+}
+
+scene::Scene ViewSession::drawn_scene() {
+  if (state_.draw.modes && ready(modes_)) {
+    try {
+      const auto set = modes_.get();
+      ui::UiState shown = state_;
+      shown.draw.mode = std::clamp(shown.draw.mode, 0, static_cast<int>(set->modes.size()) - 1);
+      return ui::mode_view_scene(*set, shown, mode_phase_);
+    } catch (const std::exception& e) {
+      message_ = std::string("modes: ") + e.what();
+    }
+  }
+  const auto snap = runs_.snapshot_at(state_.playback.time);
+  if (!snap) {
+    scene::Scene empty;
+    empty.background = {0.97f, 0.97f, 0.98f, 1};
+    return empty;
+  }
+  return ui::session_scene(*snap, state_, scene_frame_);
+}
+
+Image ViewSession::frame(const std::vector<ui::InputEvent>& events, double wall_seconds) {
+  const PanelResult edited = panels_.update(state_, status(), events);
+  change(edited.state, edited.requests);
+  mode_phase_ = std::fmod(mode_phase_ + wall_seconds, 1.0);
+  const double end = runs_.end_time();
+  const bool run_done = !runs_.progress().busy();
+  bool record = false;  // this frame is the sequence's next
+  if (recording_) {
+    // Frame k of the sequence at t = k / fps of playback.
+    const double beat = std::isfinite(period()) ? period() : std::max(end, 1e-9);
+    const double t = recording_->frames() / options_.recording_fps * state_.playback.beats_per_second * beat;
+    const bool reached = t <= end + 1e-9 * beat;  // the run has got there (rounding aside)
+    if (run_done && !reached) {
+      end_recording(true);
+    } else if (reached && runs_.snapshot_count() > 0) {  // else wait for the run to get there
+      state_.playback.time = t;
+      record = true;
+    }
+  } else {
+    ui::advance(state_.playback, wall_seconds, period(), end);
+  }
+  // The panels of this frame show the state after the edits.
+  panels_.update(state_, status(), {});
+  const scene::Scene scene = current_scene();
+  last_ = renderer_.render(scene, [this] { painter_.draw(); });
+  if (record) recording_->add(last_);
+  return last_;
+}
+
+}  // namespace flapsim::render

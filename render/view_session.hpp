@@ -1,0 +1,98 @@
+// An interactive session of a case (`flapsim view`): the UiState, the panels fed by input events, the run
+// controller re-running the case when a parameter changes, the mode-shape view, and the offscreen frame
+// with the panels drawn in. The HTTP server and the demo scripts (app/view/) call frame() in a loop; the
+// same UiState changes come from the panels, from a script's settings, or from the pointer on the 3-D view.
+#pragma once
+
+#include <filesystem>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/case/case_spec.hpp"
+#include "core/ui/mode_view.hpp"
+#include "core/ui/run_controller.hpp"
+#include "core/ui/session_scene.hpp"
+#include "render/frame_sink.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "render/ui_panels.hpp"
+
+namespace flapsim::render {
+
+struct ViewOptions {
+  int width = 1280, height = 720;
+  GlBackend backend = GlBackend::Auto;
+  std::filesystem::path output_dir = "flapsim-view";  // saved frames and sequences
+  std::filesystem::path scratch_dir;                  // the runs' staged files (removed)
+  double recording_fps = 25;                          // frames per wall-clock second of a saved sequence
+};
+
+class ViewSession {
+ public:
+  // Starts the case's first run. Throws InputError for a bad size, GlUnavailable without GL.
+  ViewSession(CaseSpec base, const ViewOptions& options);
+  ~ViewSession();
+
+  // Feeds `events` to the panels and acts on what they change (a changed case parameter re-runs the case;
+  // a save button saves), moves the time cursor on by `wall_seconds` when playing, records the frame when a
+  // sequence is being saved, and draws.
+  Image frame(const std::vector<ui::InputEvent>& events, double wall_seconds);
+  // A script's settings (ui::apply_settings keys), acted on the same way. Throws InputError naming `where`.
+  void apply(const nlohmann::json& settings, const std::string& where);
+  // Starts saving a PNG sequence from t = 0 to the end of the run at the playback rate.
+  void save_sequence();
+  // Writes the last frame drawn as <output_dir>/frame-<k>.png; returns its path.
+  std::filesystem::path save_frame();
+  // Ends a sequence being saved: kept (finish) or removed.
+  void end_recording(bool keep);
+
+  // Shown in the top-right panel (a demo's narration); empty: none.
+  void set_caption(std::string caption) { caption_ = std::move(caption); }
+  // Blocks until the run and the mode search are done (a demo script's frames are of finished runs).
+  void settle();
+
+  // Whether frames change without input: playing, a run or the mode search computing, a recording, the
+  // mode view's oscillation.
+  bool animating() const;
+  bool recording() const { return recording_ != nullptr; }
+  const ui::UiState& state() const { return state_; }
+  const ui::RunController& runs() const { return runs_; }
+  SessionStatus status() const;
+  const Layout& layout() const { return panels_.layout(); }  // the panels' widgets in the last frame
+  std::string gl_description() const { return renderer_.context().description(); }
+  const std::string& message() const { return message_; }
+
+ private:
+  // Both false (and message_ says why) when the case refuses the parameters; they stay as they were.
+  bool change(const ui::UiState& next, const UiRequests& requests);
+  bool restart(const ui::CaseParameters& parameters);
+  void start_mode_search();
+  scene::Scene current_scene();  // drawn_scene() with the caption
+  scene::Scene drawn_scene();
+  double period() const;
+
+  CaseSpec base_;
+  CaseSpec spec_;  // base_ with the current parameters
+  ViewOptions options_;
+  ui::UiState state_;
+  ui::CaseParameters base_parameters_;
+  ui::ParameterAvailability available_;
+  ui::RunController runs_;
+  ui::SceneFrame scene_frame_;  // of spec_
+  std::shared_future<std::shared_ptr<const ui::ModeSet>> modes_;
+  double mode_phase_ = 0;  // cycles of the shown oscillation
+  OffscreenRenderer renderer_;
+  UiPanels panels_;
+  UiPanelsPainter painter_;
+  Image last_;
+  std::unique_ptr<FrameSink> recording_;
+  std::filesystem::path recording_dir_;
+  int saved_frames_ = 0, saved_sequences_ = 0;
+  std::string message_;
+  std::string caption_;
+};
+
+}  // namespace flapsim::render

@@ -1,0 +1,344 @@
+// The interactive session's state without pixels: case parameters read from and applied to a case, settings
+// applied by a script or the panels, input events and their bounded queue, the run controller's restart,
+// and the scene the state drives.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "core/case/case_spec.hpp"
+#include "core/io/staged_output.hpp"
+#include "core/kinematics/scaled_signal.hpp"
+#include "core/ui/input_event.hpp"
+#include "core/ui/run_controller.hpp"
+#include "core/ui/session_scene.hpp"
+#include "core/ui/ui_state.hpp"
+#include "test_case_files.hpp"
+
+namespace flapsim {
+namespace {
+
+using testing::input_error;
+using testing::ScratchDir;
+using ui::InputEvent;
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A small flapping pair: 2 x 3 panels per wing, 4 steps per beat.
+const char* kFlapCase = R"(
+name = "flap"
+[flow]
+speed = 3.0
+[wing]
+span = 0.2
+chord = 0.05
+symmetric = true
+[lattice]
+chordwise = 2
+spanwise = 3
+[motion]
+kind = "root_angles"
+frequency_hz = 10.0
+[motion.phi_deg]
+mean = 5.0
+sin = [30.0]
+[motion.theta_deg]
+mean = 0.0
+cos = [10.0]
+[wake]
+model = "free"
+[time]
+steps_per_cycle = 8
+cycles = %CYCLES%
+)";
+
+CaseSpec flap_case(int cycles = 1) {
+  std::string text = kFlapCase;
+  text.replace(text.find("%CYCLES%"), 8, std::to_string(cycles));
+  return parse_case(text, "/cases/flap.toml");
+}
+
+TEST(ScaledSignal, ScalesTheSwingAboutTheMeanAndTheTime) {
+  // f(t) = 0.3 + sin(2 pi 2 t): mean 0.3, amplitude 1, period 0.5 s.
+  const auto base = std::make_shared<FourierSignal>(2.0, 0.3, std::vector<double>{}, std::vector<double>{1.0});
+  const ScaledSignal g(base, 1.5, 2.0);  // g(t) = 0.3 + 1.5 sin(2 pi 4 t)
+  EXPECT_NEAR(g.period(), 0.25, 1e-15);
+  for (double t : {0.01, 0.07, 0.2}) {
+    const double w = 2 * M_PI * 4;
+    EXPECT_NEAR(g.at(t).value, 0.3 + 1.5 * std::sin(w * t), 1e-12);
+    EXPECT_NEAR(g.at(t).rate, 1.5 * w * std::cos(w * t), 1e-9);
+    EXPECT_NEAR(g.at(t).accel, -1.5 * w * w * std::sin(w * t), 1e-6);
+  }
+  const SignalSwing swing = signal_swing(g);
+  EXPECT_NEAR(swing.mean, 0.3, 1e-12);
+  EXPECT_NEAR(swing.amplitude, 1.5, 1e-4);  // 1024 samples of a sine: the peak within cos(pi/256)
+}
+
+TEST(CaseParameters, ReadFromTheCase) {
+  const ui::CaseParameters p = ui::parameters_of(flap_case());
+  EXPECT_DOUBLE_EQ(p.frequency_hz, 10.0);
+  EXPECT_NEAR(p.flap_amplitude_deg, 30.0, 1e-3);
+  EXPECT_NEAR(p.pitch_amplitude_deg, 10.0, 1e-3);
+  EXPECT_EQ(p.twist_amplitude_deg, 0.0);
+  EXPECT_EQ(p.speed, 3.0);
+  EXPECT_EQ(p.stiffness_factor, 0.0);
+  EXPECT_EQ(p.wake, WakeModel::free);
+  const ui::ParameterAvailability a = ui::availability_of(flap_case());
+  EXPECT_TRUE(a.frequency && a.flap && a.pitch);
+  EXPECT_FALSE(a.twist || a.structure);
+}
+
+TEST(CaseParameters, AppliedToTheCase) {
+  const CaseSpec base = flap_case();
+  ui::CaseParameters p = ui::parameters_of(base);
+  p.frequency_hz = 20.0;
+  p.flap_amplitude_deg = 45.0;
+  p.speed = 4.0;
+  p.wake = WakeModel::none;
+  const CaseSpec s = ui::with_parameters(base, p);
+  EXPECT_DOUBLE_EQ(s.motion.frequency_hz, 20.0);
+  EXPECT_DOUBLE_EQ(s.time.dt, 0.5 * base.time.dt);  // the same 8 steps per beat
+  EXPECT_EQ(s.time.steps, base.time.steps);
+  EXPECT_NEAR(s.motion.angles.phi->period(), 0.05, 1e-15);
+  // phi(t) = 5 + 45 sin(2 pi 20 t) degrees
+  EXPECT_NEAR(s.motion.angles.phi->at(0.01).value, (5 + 45 * std::sin(2 * M_PI * 20 * 0.01)) * kDeg, 1e-12);
+  EXPECT_NEAR(s.motion.angles.theta->at(0.01).value, 10 * std::cos(2 * M_PI * 20 * 0.01) * kDeg, 1e-12);
+  EXPECT_EQ(s.flow.speed, 4.0);
+  EXPECT_EQ(s.wake.model, WakeModel::none);
+  EXPECT_EQ(ui::parameters_of(s).wake, WakeModel::none);
+  // Unchanged parameters leave the signals alone.
+  EXPECT_EQ(ui::with_parameters(base, ui::parameters_of(base)).motion.angles.phi, base.motion.angles.phi);
+}
+
+TEST(CaseParameters, OutOfRangeOrUnavailable) {
+  const CaseSpec base = flap_case();
+  ui::CaseParameters p = ui::parameters_of(base);
+  p.twist_amplitude_deg = 5;
+  EXPECT_NE(input_error([&] { ui::with_parameters(base, p); }).find("twist_amplitude_deg"), std::string::npos);
+  p = ui::parameters_of(base);
+  p.wing = WingCondition::Free;
+  EXPECT_NE(input_error([&] { ui::with_parameters(base, p); }).find("[structure]"), std::string::npos);
+  p = ui::parameters_of(base);
+  p.speed = 0;
+  EXPECT_NE(input_error([&] { ui::with_parameters(base, p); }).find("speed"), std::string::npos);
+}
+
+TEST(UiSettings, ApplyNamedKeys) {
+  ui::UiState s;
+  s.parameters = ui::parameters_of(flap_case());
+  ui::apply_settings(s, {{"frequency_hz", 12.5}, {"wake", "prescribed"}, {"playing", true}, {"zoom", 100.0},
+                         {"field", "circulation"}, {"elevation_deg", -120.0}},
+                     "demo.json: actions[0]");
+  EXPECT_EQ(s.parameters.frequency_hz, 12.5);
+  EXPECT_EQ(s.parameters.wake, WakeModel::prescribed);
+  EXPECT_TRUE(s.playback.playing);
+  EXPECT_EQ(s.orbit.zoom, ui::kMaxZoom);
+  EXPECT_EQ(s.orbit.elevation_deg, ui::kMinElevationDeg);
+  EXPECT_EQ(s.draw.field, ui::Field::Circulation);
+  // settings_of gives back what apply_settings reads.
+  ui::UiState copy;
+  ui::apply_settings(copy, ui::settings_of(s), "copy");
+  EXPECT_EQ(copy.parameters, s.parameters);
+  EXPECT_EQ(copy.orbit, s.orbit);
+  EXPECT_EQ(copy.draw, s.draw);
+}
+
+TEST(UiSettings, BadKeysLeaveTheStateAlone) {
+  ui::UiState s;
+  const ui::UiState before = s;
+  EXPECT_EQ(input_error([&] { ui::apply_settings(s, {{"speed", 4.0}, {"sped", 4.0}}, "demo.json: actions[2]"); }),
+            "demo.json: actions[2]: unknown setting \"sped\"");
+  EXPECT_NE(input_error([&] { ui::apply_settings(s, {{"speed", 4.0}, {"wake", "strong"}}, "w"); }).find("wake"),
+            std::string::npos);
+  EXPECT_NE(input_error([&] { ui::apply_settings(s, {{"playing", 1}}, "p"); }).find("true or false"), std::string::npos);
+  EXPECT_EQ(s.parameters, before.parameters);
+}
+
+TEST(UiPlayback, AdvancesAtTheBeatRateAndWraps) {
+  ui::Playback p;
+  p.playing = true;
+  p.beats_per_second = 0.5;
+  ui::advance(p, 1.0, 0.1, 0.3);  // half a beat of 0.1 s
+  EXPECT_NEAR(p.time, 0.05, 1e-15);
+  ui::advance(p, 6.0, 0.1, 0.3);  // 0.05 + 0.3: past the end by 0.05
+  EXPECT_NEAR(p.time, 0.05, 1e-12);
+  p.playing = false;
+  ui::advance(p, 1.0, 0.1, 0.3);
+  EXPECT_NEAR(p.time, 0.05, 1e-12);
+}
+
+TEST(InputEvents, ParsedFromJson) {
+  const auto events = ui::parse_input_events(
+      R"([{"type":"down","x":10,"y":20,"button":0},{"type":"wheel","x":1,"y":2,"dy":-1},)"
+      R"({"type":"key","key":"ArrowLeft","down":true,"shift":true},{"type":"text","text":"7"}])",
+      64, 4096);
+  ASSERT_EQ(events.size(), 4u);
+  EXPECT_EQ(events[0].type, InputEvent::Type::PointerDown);
+  EXPECT_EQ(events[0].x, 10);
+  EXPECT_EQ(events[1].wheel_y, -1);
+  EXPECT_EQ(events[2].key, "ArrowLeft");
+  EXPECT_TRUE(events[2].shift && events[2].down);
+  EXPECT_EQ(events[3].text, "7");
+}
+
+TEST(InputEvents, MalformedOrOversizedRejected) {
+  EXPECT_NE(input_error([] { ui::parse_input_events("[{\"type\":\"move\",\"x\":1}]", 64, 4096); }).find("event.y"),
+            std::string::npos);
+  EXPECT_NE(input_error([] { ui::parse_input_events("{not json", 64, 4096); }).find("JSON array"), std::string::npos);
+  EXPECT_NE(input_error([] { ui::parse_input_events("[{\"type\":\"fly\"}]", 64, 4096); }).find("fly"), std::string::npos);
+  EXPECT_NE(input_error([] { ui::parse_input_events(std::string(5000, ' '), 64, 4096); }).find("4096 bytes"),
+            std::string::npos);
+  EXPECT_NE(input_error([] { ui::parse_input_events("[{\"type\":\"text\",\"text\":\"1\"},{\"type\":\"text\",\"text\":\"2\"}]", 1, 4096); })
+                .find("at most 1 events"),
+            std::string::npos);
+}
+
+InputEvent move(double x) {
+  InputEvent e;
+  e.x = x;
+  return e;
+}
+InputEvent down() {
+  InputEvent e;
+  e.type = InputEvent::Type::PointerDown;
+  return e;
+}
+
+TEST(EventQueue, CoalescesMovesAndStaysBounded) {
+  ui::EventQueue q(3);
+  q.push({move(1), move(2), move(3)});
+  ASSERT_EQ(q.size(), 1u);
+  q.push({down(), move(4), down(), move(5)});  // 5 events, 3 kept: the oldest two dropped
+  EXPECT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.dropped(), 2u);
+  const auto taken = q.take();
+  ASSERT_EQ(taken.size(), 3u);
+  EXPECT_EQ(taken[0].x, 4);
+  EXPECT_EQ(taken[1].type, InputEvent::Type::PointerDown);
+  EXPECT_EQ(taken[2].x, 5);
+  for (int k = 0; k < 100000; ++k) q.push(k % 2 ? move(k) : down());
+  EXPECT_EQ(q.size(), 3u);
+  EXPECT_TRUE(q.take().size() == 3u && q.size() == 0u);
+}
+
+TEST(RunController, RunsAndKeepsEverySnapshot) {
+  ScratchDir scratch;
+  ui::RunController runs(scratch.path());
+  const CaseSpec spec = flap_case(1);
+  EXPECT_EQ(runs.start(spec), 1);
+  ASSERT_TRUE(runs.wait(std::chrono::seconds(60)));
+  const ui::RunProgress p = runs.progress();
+  EXPECT_EQ(p.state, ui::RunProgress::State::Finished) << p.message;
+  EXPECT_EQ(p.steps_done, spec.time.steps);
+  ASSERT_EQ(runs.snapshot_count(), static_cast<std::size_t>(spec.time.steps));
+  EXPECT_NEAR(runs.end_time(), (spec.time.steps - 1) * spec.time.dt, 1e-12);
+  // The cursor picks the latest snapshot at or before it.
+  EXPECT_EQ(runs.snapshot_at(2.5 * spec.time.dt)->step, 2);
+  EXPECT_EQ(runs.snapshot_at(-1)->step, 0);
+  EXPECT_EQ(runs.snapshot_at(1e9)->step, spec.time.steps - 1);
+}
+
+TEST(RunController, ANewRunCancelsTheOld) {
+  ScratchDir scratch;
+  ui::RunController runs(scratch.path());
+  runs.start(flap_case(50));  // 401 steps: long enough to be cancelled midway
+  while (runs.progress().steps_done < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  CaseSpec second = flap_case(1);
+  second.flow.speed = 4.0;
+  EXPECT_EQ(runs.start(second), 2);
+  ASSERT_TRUE(runs.wait(std::chrono::seconds(60)));
+  const ui::RunProgress p = runs.progress();
+  EXPECT_EQ(p.generation, 2);
+  EXPECT_EQ(p.state, ui::RunProgress::State::Finished) << p.message;
+  EXPECT_EQ(p.steps, second.time.steps);
+  // Only the second run's snapshots, all of them.
+  ASSERT_EQ(runs.snapshot_count(), static_cast<std::size_t>(second.time.steps));
+  EXPECT_EQ(runs.snapshots().front()->step, 0);
+  // Nothing staged is left behind.
+  std::string left;
+  for (const auto& f : std::filesystem::directory_iterator(scratch.path())) left += f.path().filename().string() + " ";
+  EXPECT_EQ(left, "");
+}
+
+TEST(RunController, ABadCaseFails) {
+  ScratchDir scratch;
+  ui::RunController runs(scratch.path());
+  CaseSpec spec = flap_case(1);
+  spec.structure = StructureOptions{};
+  spec.structure->model = "/nonexistent/model.toml";
+  runs.start(spec);
+  ASSERT_TRUE(runs.wait(std::chrono::seconds(60)));
+  EXPECT_EQ(runs.progress().state, ui::RunProgress::State::Failed);
+  EXPECT_FALSE(runs.progress().message.empty());
+  EXPECT_EQ(runs.snapshot_count(), 0u);
+}
+
+// A hand-made snapshot: one wing of 2 x 3 flat panels with a 2-row wake.
+AeroSnapshot flat_snapshot() {
+  WingSnapshot w;
+  w.n_chord = 2;
+  w.n_span = 3;
+  w.wake_rows = 2;
+  for (int i = 0; i <= 2; ++i)
+    for (int j = 0; j <= 3; ++j) w.corners.emplace_back(0.01 * i, 0.02 * j, 0.0);
+  for (int k = 0; k < 6; ++k) {
+    w.circulation.push_back(0.1 * k);
+    w.delta_cp.push_back(k - 2.0);
+  }
+  for (int r = 0; r <= 2; ++r)
+    for (int j = 0; j <= 3; ++j) w.wake_nodes.emplace_back(0.03 + 0.01 * r, 0.02 * j, 0.0);
+  w.wake_circulation = {0.1, -0.2, 0.3, 0.0, 0.05, -0.4};
+  AeroSnapshot s;
+  s.time = 0.25;
+  s.wings = {w};
+  return s;
+}
+
+TEST(SessionScene, DrawsTheWingAndWakeAsTheStateSays) {
+  const AeroSnapshot snap = flat_snapshot();
+  const ui::SceneFrame frame{{0.01, 0.03, 0}, 0.05};
+  ui::UiState state;
+  scene::Scene s = ui::session_scene(snap, state, frame);
+  EXPECT_EQ(s.triangle_count(), 12u);  // 2 per panel
+  // Panel edges: 3 x 3 spanwise + 2 x 4 chordwise; wake: per row 3 spanwise + 4 streamwise.
+  EXPECT_EQ(s.segments.size(), 17u + 14u);
+  ASSERT_TRUE(s.colour_bar);
+  EXPECT_EQ(s.colour_bar->max, 3.0);  // |delta Cp| up to 3
+  EXPECT_EQ(s.colour_bar->title, "delta Cp");
+  EXPECT_EQ(*s.time, 0.25);
+
+  ui::apply_settings(state, {{"wake_visible", false}, {"panel_edges", false}, {"field", "circulation"}}, "test");
+  s = ui::session_scene(snap, state, frame);
+  EXPECT_TRUE(s.segments.empty());
+  EXPECT_NEAR(s.colour_bar->max, 0.5, 1e-15);
+  // The panel with the largest circulation is drawn in the map's warm end.
+  EXPECT_EQ(s.triangles[3 * 2 * 5].colour, ui::diverging_colour(1, 1));
+}
+
+TEST(SessionScene, TheCameraFramesTheWingsOverABeat) {
+  // The pair of 0.1 m wings flaps with phi = 5 + 30 sin(w t) degrees about x through the root (y = 0):
+  // symmetric about y = 0, reaching y = +-0.1 at phi = 0 and z from 0.1 sin(-25 deg) to 0.1 sin(35 deg).
+  const ui::SceneFrame frame = ui::scene_frame(flap_case());
+  EXPECT_NEAR(frame.target.y(), 0.0, 1e-12);
+  // The pitch (10 deg) moves the chord's ends up or down by up to 0.05 sin(10 deg) = 0.009 m.
+  EXPECT_NEAR(frame.target.z(), 0.05 * (std::sin(35 * kDeg) + std::sin(-25 * kDeg)), 0.01);
+  EXPECT_GT(frame.radius, 0.1);
+  // Within the box of the flap's reach widened by the pitch's 0.009 m at each end: 0.068 x 0.2 x 0.118 m.
+  EXPECT_LT(frame.radius, 0.5 * std::sqrt(0.068 * 0.068 + 0.2 * 0.2 + 0.118 * 0.118));
+}
+
+TEST(SessionScene, TheOrbitMovesTheCamera) {
+  const ui::SceneFrame frame{{1, 2, 3}, 0.5};
+  ui::Orbit front{0, 0, 1};
+  const scene::Camera c = ui::orbit_camera(front, frame);
+  const double distance = 1.25 * 0.5 / std::sin(0.35);
+  EXPECT_NEAR((c.eye - Vec3(1 - distance, 2, 3)).norm(), 0, 1e-12);  // in front of the moth, on -x
+  ui::Orbit above_right{90, 60, 2};
+  const scene::Camera d = ui::orbit_camera(above_right, frame);
+  EXPECT_NEAR((d.eye - frame.target).norm(), 0.5 * distance, 1e-12);
+  EXPECT_NEAR(d.eye.y() - 2, 0.5 * distance * std::cos(M_PI / 3), 1e-12);
+  EXPECT_NEAR(d.eye.z() - 3, 0.5 * distance * std::sin(M_PI / 3), 1e-12);
+}
+
+}  // namespace
+}  // namespace flapsim

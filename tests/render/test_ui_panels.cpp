@@ -1,0 +1,129 @@
+// The session's panels driven by scripted input events, without GL or pixels: a drag on a slider changes
+// its parameter, a button press toggles playback or asks for a re-run, a drag or wheel outside the panels
+// orbits or zooms the camera, and the keyboard types a value into a slider.
+#include <gtest/gtest.h>
+
+#include "render/ui_panels.hpp"
+
+namespace flapsim::render {
+namespace {
+
+using ui::InputEvent;
+
+InputEvent pointer(InputEvent::Type type, double x, double y) {
+  InputEvent e;
+  e.type = type;
+  e.x = x;
+  e.y = y;
+  return e;
+}
+InputEvent move(double x, double y) { return pointer(InputEvent::Type::PointerMove, x, y); }
+InputEvent down(double x, double y) { return pointer(InputEvent::Type::PointerDown, x, y); }
+InputEvent up(double x, double y) { return pointer(InputEvent::Type::PointerUp, x, y); }
+InputEvent wheel(double x, double y, double dy) {
+  InputEvent e = pointer(InputEvent::Type::Wheel, x, y);
+  e.wheel_y = dy;
+  return e;
+}
+InputEvent key(const std::string& name, bool is_down, bool ctrl = false) {
+  InputEvent e;
+  e.type = InputEvent::Type::Key;
+  e.key = name;
+  e.down = is_down;
+  e.ctrl = ctrl;
+  return e;
+}
+InputEvent text(const std::string& t) {
+  InputEvent e;
+  e.type = InputEvent::Type::Text;
+  e.text = t;
+  return e;
+}
+
+class UiPanelsTest : public ::testing::Test {
+ protected:
+  UiPanelsTest() : panels_(640, 360, 1) {
+    status_.case_name = "test";
+    status_.base.frequency_hz = 20;
+    status_.base.flap_amplitude_deg = 30;
+    status_.base.pitch_amplitude_deg = 10;
+    status_.base.speed = 3;
+    status_.available.frequency = status_.available.flap = status_.available.pitch = true;
+    status_.end_time = 0.1;
+    state_.parameters = status_.base;
+    update({});  // the first frame lays the widgets out
+  }
+
+  PanelResult update(const std::vector<InputEvent>& events) {
+    const PanelResult r = panels_.update(state_, status_, events);
+    state_ = r.state;
+    return r;
+  }
+  WidgetRect rect(const std::string& label) const {
+    const auto it = panels_.layout().find(label);
+    EXPECT_NE(it, panels_.layout().end()) << label;
+    return it == panels_.layout().end() ? WidgetRect{} : it->second;
+  }
+
+  UiPanels panels_;
+  SessionStatus status_;
+  ui::UiState state_;
+};
+
+TEST_F(UiPanelsTest, DraggingASliderChangesItsParameter) {
+  const WidgetRect f = rect("frequency (Hz)");
+  const float y = f.centre_y();
+  // Grab the slider and drag it past its right end: the range's top, twice the case's frequency.
+  update({move(f.centre_x(), y), down(f.centre_x(), y), move(f.x1 + 50, y), up(f.x1 + 50, y)});
+  EXPECT_DOUBLE_EQ(state_.parameters.frequency_hz, 40.0);
+  EXPECT_EQ(state_.parameters.speed, 3.0);  // the others stay
+  update({move(f.x0 - 50, y), down(f.x0 + 1, y), move(f.x0 - 50, y), up(f.x0 - 50, y)});
+  EXPECT_DOUBLE_EQ(state_.parameters.frequency_hz, 5.0);  // a quarter of it at the left end
+  EXPECT_EQ(state_.orbit, ui::Orbit{});  // no camera drag from the panel
+}
+
+TEST_F(UiPanelsTest, ButtonsToggleAndRequest) {
+  const WidgetRect play = rect("play");
+  PanelResult r = update({move(play.centre_x(), play.centre_y()), down(play.centre_x(), play.centre_y()),
+                          up(play.centre_x(), play.centre_y())});
+  EXPECT_TRUE(state_.playback.playing);
+  EXPECT_FALSE(r.requests.rerun);
+  const WidgetRect rerun = rect("re-run");
+  r = update({down(rerun.centre_x(), rerun.centre_y()), up(rerun.centre_x(), rerun.centre_y())});
+  EXPECT_TRUE(r.requests.rerun);
+  EXPECT_FALSE(r.requests.save_frame);
+  EXPECT_TRUE(state_.playback.playing);
+  EXPECT_EQ(rect("pause").x0, play.x0);  // the same button, relabelled
+}
+
+TEST_F(UiPanelsTest, DragAndWheelOutsideThePanelsMoveTheCamera) {
+  const ui::Orbit before = state_.orbit;
+  update({move(400, 200), down(400, 200), move(450, 180), move(500, 160), up(500, 160)});
+  // 0.4 degrees a pixel at UI scale 1: right drags the azimuth down, up drags the elevation down.
+  EXPECT_NEAR(state_.orbit.azimuth_deg, before.azimuth_deg - 0.4 * 100, 1e-9);
+  EXPECT_NEAR(state_.orbit.elevation_deg, before.elevation_deg - 0.4 * 40, 1e-9);
+  EXPECT_EQ(state_.parameters, status_.base);
+  update({wheel(400, 200, 2)});
+  EXPECT_NEAR(state_.orbit.zoom, 1.21, 1e-12);
+  const WidgetRect f = rect("frequency (Hz)");
+  update({wheel(f.centre_x(), f.centre_y() + 40, 1)});  // over the panel: its scroll, not the zoom
+  EXPECT_NEAR(state_.orbit.zoom, 1.21, 1e-12);
+}
+
+TEST_F(UiPanelsTest, CtrlClickTypesAValueIntoASlider) {
+  const WidgetRect u = rect("speed (m/s)");
+  update({move(u.centre_x(), u.centre_y()), key("Control", true, true), down(u.centre_x(), u.centre_y()),
+          up(u.centre_x(), u.centre_y()), key("Control", false)});
+  // The slider is now a text field with its value selected: typing replaces it.
+  update({text("4"), text("."), text("5"), key("Enter", true), key("Enter", false)});
+  EXPECT_DOUBLE_EQ(state_.parameters.speed, 4.5);
+}
+
+TEST_F(UiPanelsTest, PointerMovesAloneBuildOneFrame) {
+  const int before = panels_.frames_built();
+  update({move(10, 10), move(20, 20), move(30, 30)});
+  EXPECT_EQ(panels_.frames_built() - before, 1);  // moves only: the drawn frame
+}
+
+}  // namespace
+}  // namespace flapsim::render

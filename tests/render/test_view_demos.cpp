@@ -1,0 +1,98 @@
+// The shipped demo scripts replayed by `flapsim view --script` at a small size: one frame of each compared
+// with its reference capture, the frame count checked against the script's fps and duration, and a bad
+// script stopping with one line and no output.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "tests/render/capture_check.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kDemos = fs::path(FLAPSIM_CAPTURES_DIR) / ".." / "assets" / "demos";
+
+class ViewDemo : public ::testing::Test {
+ protected:
+  struct Run {
+    int status = -1;
+    std::string out, err;
+  };
+  ViewDemo() {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("flapsim-demo-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  ~ViewDemo() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  Run flapsim(const std::string& args) const {
+    const fs::path err_file = dir_ / "stderr.txt";
+    const std::string command = "cd '" + dir_.string() + "' && '" FLAPSIM_BINARY "' " + args + " 2>'" + err_file.string() + "'";
+    Run run;
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, pipe)) run.out += buffer;
+    const int raw = pclose(pipe);
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::stringstream err;
+    err << std::ifstream(err_file).rdbuf();
+    run.err = err.str();
+    fs::remove(err_file);
+    return run;
+  }
+  // The GL line the command printed: "flapsim: OpenGL <description>".
+  static std::string gl_line(const std::string& err) {
+    const std::string tag = "flapsim: OpenGL ";
+    const std::size_t at = err.find(tag);
+    return at == std::string::npos ? "" : err.substr(at + tag.size(), err.find('\n', at) - at - tag.size());
+  }
+  int frames_in(const fs::path& dir) const {
+    int n = 0;
+    for (const auto& f : fs::directory_iterator(dir)) n += f.path().extension() == ".png";
+    return n;
+  }
+  fs::path dir_;
+};
+
+TEST_F(ViewDemo, WhyTheWakeMatters) {
+  const Run r = flapsim("view --script '" + (kDemos / "why_the_wake_matters.json").string() +
+                        "' --size 480x270 --gl osmesa -o demo");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1), "demo/frames\n");
+  EXPECT_EQ(frames_in(dir_ / "demo/frames"), 80);  // 8 s at 10 frames a second
+  // 3.5 s into the wake-free half: the free wake of 1.75 beats; and the same moment without a wake.
+  const auto wake = flapsim::test_support::read_png(dir_ / "demo/frames/frame-00035.png");
+  EXPECT_TRUE(flapsim::test_support::matches_capture(wake, "demo_wake_free", gl_line(r.err)));
+  const auto none = flapsim::test_support::read_png(dir_ / "demo/frames/frame-00075.png");
+  EXPECT_TRUE(flapsim::test_support::matches_capture(none, "demo_wake_none", gl_line(r.err)));
+}
+
+TEST_F(ViewDemo, Flexibility) {
+  const Run r = flapsim("view --script '" + (kDemos / "flexibility.json").string() +
+                        "' --size 480x270 --gl osmesa -o demo");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(frames_in(dir_ / "demo/frames"), 120);
+  // The stiffest free wing, 2.5 s into its part.
+  const auto stiff = flapsim::test_support::read_png(dir_ / "demo/frames/frame-00115.png");
+  EXPECT_TRUE(flapsim::test_support::matches_capture(stiff, "demo_flexibility_stiff", gl_line(r.err)));
+}
+
+TEST_F(ViewDemo, ABadScriptStopsWithOneLineAndNoOutput) {
+  std::ofstream(dir_ / "bad.json") << R"({"duration_s": 1, "actions": [{"at_s": 0, "set": {"sped": 3}}]})";
+  const Run r = flapsim("view --script bad.json --size 480x270 --gl osmesa -o demo");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("flapsim: error: bad.json: actions[0]: unknown setting \"sped\""), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "demo"));
+}
+
+}  // namespace
