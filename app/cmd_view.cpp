@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "app/commands.hpp"
-#include "app/dimensions.hpp"
+#include "app/figure.hpp"
 #include "app/view_script.hpp"
 #include "app/view_server.hpp"
 #include "core/common/errors.hpp"
@@ -236,12 +236,11 @@ int replay(const ViewRequest& r) {
           if (a.caption) session.set_caption(*a.caption);
         }
         session.settle();
-        frames.add(session.frame({}, k == 0 ? 0.0 : 1.0 / script.fps));
+        frames.add(session.frame({}, k == 0 ? 0.0 : 1.0 / script.fps), session.state().playback.time);
         std::printf("\rframe %d/%d", k + 1, n);
         std::fflush(stdout);
       }
       std::printf("\n");
-      if (!stopping) frames.finish();
     } catch (...) {
       failure = std::current_exception();
     }
@@ -250,7 +249,7 @@ int replay(const ViewRequest& r) {
   std::error_code ec;
   std::filesystem::remove_all(options.scratch_dir, ec);
   if (failure) std::rethrow_exception(failure);
-  if (stopping) {
+  if (stopping) {  // `out` not committed: its staging directory goes
     std::fprintf(stderr, "flapsim: interrupted: nothing written\n");
     return 130;
   }

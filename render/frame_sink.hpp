@@ -1,34 +1,33 @@
-// Where the session's saved frames go: a PNG sequence (frame-00000.png, ...) written into a staging
-// directory and moved into place only by finish(), so an interrupted save leaves nothing behind.
+// Where the frames of an animation go, one image at a time with its simulation time: a PNG sequence here,
+// a video encoder's sink elsewhere (`flapsim render --video`).
 #pragma once
 
 #include <filesystem>
-#include <memory>
+#include <string>
 
-#include "core/io/staged_output.hpp"
 #include "render/image.hpp"
 
 namespace flapsim::render {
 
 class FrameSink {
  public:
-  virtual ~FrameSink() = default;  // without finish(): whatever was written is removed
-  virtual void add(const Image& image) = 0;
-  virtual void finish() = 0;
-  virtual int frames() const = 0;
+  virtual ~FrameSink() = default;
+  virtual void add(const Image& frame, double t) = 0;  // t: simulation time, s
 };
 
+// DIR/frame_00000.png, frame_00001.png, ... in the order added; the directory is created if missing.
 class PngSequenceSink final : public FrameSink {
  public:
-  // Throws InputError naming `dir` if it cannot be made.
-  explicit PngSequenceSink(const std::filesystem::path& dir);
-  void add(const Image& image) override;
-  void finish() override { out_.commit(); }
-  int frames() const override { return frames_; }
+  explicit PngSequenceSink(std::filesystem::path dir);
+  void add(const Image& frame, double t) override;  // throws InputError if the file cannot be written
+  int frames() const { return frames_; }
 
  private:
-  StagedOutput out_;
+  std::filesystem::path dir_;
   int frames_ = 0;
 };
+
+// "frame_00042.png" for index 42.
+std::string frame_file_name(int index);
 
 }  // namespace flapsim::render

@@ -32,7 +32,7 @@ ViewSession::ViewSession(CaseSpec base, const ViewOptions& options)
   base_parameters_ = ui::parameters_of(base_);
   available_ = ui::availability_of(base_);
   state_.parameters = base_parameters_;
-  scene_frame_ = ui::scene_frame(spec_);
+  reach_ = ui::wing_reach(spec_);
   runs_.start(spec_);
   start_mode_search();
 }
@@ -48,6 +48,8 @@ void ViewSession::start_mode_search() {
            }).share();
 }
 
+double ViewSession::aspect() const { return static_cast<double>(options_.width) / options_.height; }
+
 double ViewSession::period() const {
   return spec_.motion.periodic() ? spec_.motion.period() : std::numeric_limits<double>::infinity();
 }
@@ -56,7 +58,7 @@ bool ViewSession::restart(const ui::CaseParameters& parameters) {
   try {
     CaseSpec next = ui::with_parameters(base_, parameters);
     const bool stiffness_changed = parameters.stiffness_factor != state_.parameters.stiffness_factor;
-    scene_frame_ = ui::scene_frame(next);
+    reach_ = ui::wing_reach(next);
     spec_ = std::move(next);
     state_.parameters = parameters;
     runs_.start(spec_);
@@ -103,19 +105,21 @@ void ViewSession::save_sequence() {
   end_recording(false);
   char name[32];
   std::snprintf(name, sizeof name, "sequence-%04d", saved_sequences_++);
-  recording_dir_ = options_.output_dir / name;
-  recording_ = std::make_unique<PngSequenceSink>(recording_dir_);
+  recording_out_ = std::make_unique<StagedOutput>(options_.output_dir / name);
+  recording_ = std::make_unique<PngSequenceSink>(recording_out_->file("frames"));
   state_.playback.time = 0;
-  message_ = "saving " + recording_dir_.string();
+  message_ = "saving " + recording_out_->target().string();
 }
 
 void ViewSession::end_recording(bool keep) {
   if (!recording_) return;
   if (keep) {
-    recording_->finish();
-    message_ = "saved " + std::to_string(recording_->frames()) + " frames in " + recording_dir_.string();
+    recording_out_->commit();
+    message_ = "saved " + std::to_string(recording_->frames()) + " frames in " +
+               (recording_out_->target() / "frames").string();
   }
-  recording_.reset();  // unfinished: removed
+  recording_.reset();
+  recording_out_.reset();  // not committed: removed
 }
 
 void ViewSession::settle() {
@@ -148,22 +152,38 @@ SessionStatus ViewSession::status() const {
 }
 
 scene::Scene ViewSession::current_scene() {
-  scene::Scene s = drawn_scene();
+  // With a caption, room on the right for its panel.
+  scene::Scene s = drawn_scene(caption_.empty() ? 1.0 : kCaptionedViewRight);
   if (!caption_.empty()) {
-    s.camera.viewport.right = kCaptionedViewRight;  // room on the right for the caption's panel
     if (!s.panel) s.panel.emplace();
     s.panel->title = s.panel->title.empty() ? caption_ : caption_ + "\n" + s.panel->title;
   }
   return s;
 }
 
-scene::Scene ViewSession::drawn_scene() {
+scene::WingSceneScales ViewSession::run_scales(const AeroSnapshot& shown) {
+  const int generation = runs_.progress().generation;
+  if (!scaler_ || scaler_generation_ != generation || scaled_field_ != state_.draw.field) {
+    scaler_ = std::make_unique<scene::WingSceneScaler>(ui::wing_field(state_.draw.field));
+    scaler_generation_ = generation;
+    scaled_field_ = state_.draw.field;
+    scaled_snapshots_ = 0;
+  }
+  const auto snapshots = runs_.snapshots();
+  for (; scaled_snapshots_ < snapshots.size(); ++scaled_snapshots_) scaler_->add(*snapshots[scaled_snapshots_]);
+  if (scaled_snapshots_ == 0) scaler_->add(shown);  // a newer run began since `shown` was taken
+  scene::WingSceneScales scales = scaler_->scales();
+  scales.framing = reach_;
+  return scales;
+}
+
+scene::Scene ViewSession::drawn_scene(double right) {
   if (state_.draw.modes && ready(modes_)) {
     try {
       const auto set = modes_.get();
       ui::UiState shown = state_;
       shown.draw.mode = std::clamp(shown.draw.mode, 0, static_cast<int>(set->modes.size()) - 1);
-      return ui::mode_view_scene(*set, shown, mode_phase_);
+      return ui::mode_view_scene(*set, shown, mode_phase_, aspect());
     } catch (const std::exception& e) {
       message_ = std::string("modes: ") + e.what();
     }
@@ -174,7 +194,7 @@ scene::Scene ViewSession::drawn_scene() {
     empty.background = {0.97f, 0.97f, 0.98f, 1};
     return empty;
   }
-  return ui::session_scene(*snap, state_, scene_frame_);
+  return ui::session_scene(*snap, state_, run_scales(*snap), aspect(), right);
 }
 
 Image ViewSession::frame(const std::vector<ui::InputEvent>& events, double wall_seconds) {
@@ -202,7 +222,7 @@ Image ViewSession::frame(const std::vector<ui::InputEvent>& events, double wall_
   panels_.update(state_, status(), {});
   const scene::Scene scene = current_scene();
   last_ = renderer_.render(scene, [this] { painter_.draw(); });
-  if (record) recording_->add(last_);
+  if (record) recording_->add(last_, state_.playback.time);
   return last_;
 }
 

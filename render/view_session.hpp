@@ -16,6 +16,7 @@
 #include "core/ui/mode_view.hpp"
 #include "core/ui/run_controller.hpp"
 #include "core/ui/session_scene.hpp"
+#include "core/io/staged_output.hpp"
 #include "render/frame_sink.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "render/ui_panels.hpp"
@@ -71,8 +72,10 @@ class ViewSession {
   bool restart(const ui::CaseParameters& parameters);
   void start_mode_search();
   scene::Scene current_scene();  // drawn_scene() with the caption
-  scene::Scene drawn_scene();
+  scene::Scene drawn_scene(double right);
+  scene::WingSceneScales run_scales(const AeroSnapshot& shown);
   double period() const;
+  double aspect() const;  // of the image
 
   CaseSpec base_;
   CaseSpec spec_;  // base_ with the current parameters
@@ -81,15 +84,20 @@ class ViewSession {
   ui::CaseParameters base_parameters_;
   ui::ParameterAvailability available_;
   ui::RunController runs_;
-  ui::SceneFrame scene_frame_;  // of spec_
+  scene::Bounds reach_;  // the wings' reach over a beat of spec_: the camera's framing
+  std::unique_ptr<scene::WingSceneScaler> scaler_;  // colour ranges of the current run so far
+  int scaler_generation_ = 0;
+  std::size_t scaled_snapshots_ = 0;
+  ui::Field scaled_field_ = ui::Field::DeltaCp;
   std::shared_future<std::shared_ptr<const ui::ModeSet>> modes_;
   double mode_phase_ = 0;  // cycles of the shown oscillation
   OffscreenRenderer renderer_;
   UiPanels panels_;
   UiPanelsPainter painter_;
   Image last_;
-  std::unique_ptr<FrameSink> recording_;
-  std::filesystem::path recording_dir_;
+  // A sequence being saved: its frames go into a staging directory moved into place when it is done.
+  std::unique_ptr<StagedOutput> recording_out_;
+  std::unique_ptr<PngSequenceSink> recording_;
   int saved_frames_ = 0, saved_sequences_ = 0;
   std::string message_;
   std::string caption_;

@@ -35,7 +35,7 @@ std::vector<double> normalised_w(const FeModel& model, const Mode& mode) {
   return w;
 }
 
-scene::Scene mode_view_scene(const ModeSet& set, const UiState& state, double phase) {
+scene::Scene mode_view_scene(const ModeSet& set, const UiState& state, double phase, double aspect) {
   const int k = state.draw.mode;
   if (k < 0 || k >= static_cast<int>(set.modes.size()))
     throw InputError("mode", 0, "expected a mode from 0 to " + std::to_string(set.modes.size() - 1));
@@ -69,12 +69,12 @@ scene::Scene mode_view_scene(const ModeSet& set, const UiState& state, double ph
 
   scene::Bounds flat;
   for (const StructNode& n : wing.nodes) flat.add(Vec3(n.xy.x(), n.xy.y(), 0));
-  s.camera = orbit_camera(state.orbit, {flat.centre(), 0.5 * flat.size().norm()});
+  s.camera = scene::orbit_camera(camera_orbit(state.orbit), flat, aspect, {kPanelWidthFraction, 0, 1, 1});
   char frequency[48];
   std::snprintf(frequency, sizeof frequency, "%.2f Hz", mode.frequency_hz);
-  s.panel = scene::Panel{"mode " + std::to_string(k + 1) + ": " + mode.label(),
-                         {{"frequency", frequency}, {"shown at", "1 cycle / s"}},
-                         {}};
+  s.panel.emplace();
+  s.panel->title = "mode " + std::to_string(k + 1) + ": " + mode.label();
+  s.panel->rows = {{"frequency", frequency}, {"shown at", "1 cycle / s"}};
   return s;
 }
 

@@ -28,8 +28,9 @@ std::string mode_title(const Mode& mode);
 // 0 at fixed freedoms).
 std::vector<double> normalised_w(const FeModel& model, const Mode& mode);
 
-// The deflected structure at `phase` (cycles), the orbit camera around the undeformed wing, and a panel
-// with the mode's name and frequency. Throws InputError if state.draw.mode is not a mode of `set`.
-scene::Scene mode_view_scene(const ModeSet& set, const UiState& state, double phase);
+// The deflected structure at `phase` (cycles), the orbit camera around the undeformed wing (in an image of
+// width / height `aspect`, right of the panels), and a panel with the mode's name and frequency. Throws
+// InputError if state.draw.mode is not a mode of `set`.
+scene::Scene mode_view_scene(const ModeSet& set, const UiState& state, double phase, double aspect);
 
 }  // namespace flapsim::ui

@@ -1,36 +1,31 @@
-// The scene an interactive session draws from the snapshot under the time cursor and the UiState: each
-// wing's surface coloured by the chosen field (with its colour bar), the panel edges, the shed wake as
-// lines coloured by circulation, and the orbit camera.
+// The scene an interactive session draws from the snapshot under the time cursor and the UiState: the
+// wing-and-wake scene of `flapsim render` (core/scene/wing_scene.hpp) with the field, wake and panel
+// edges the state asks for, seen from the state's orbit, in the part of the image right of the panels.
+// The camera frames the wings' reach over one beat of the prescribed motion, so it holds still while the
+// wings beat and the wake grows (zoom out to follow the wake).
 #pragma once
 
 #include "core/aero/snapshot.hpp"
 #include "core/case/case_spec.hpp"
-#include "core/scene/scene.hpp"
+#include "core/scene/wing_scene.hpp"
 #include "core/ui/ui_state.hpp"
 
 namespace flapsim::ui {
 
-// Where the orbit camera looks and how big the subject is: the bounds of the case's wings (and mirror
-// images) over one beat of the prescribed motion, so the camera holds still while the wings beat.
-struct SceneFrame {
-  Vec3 target{0, 0, 0};  // m, {i}: the centre of the bounds
-  double radius = 1;     // m: half their diagonal
-};
-SceneFrame scene_frame(const CaseSpec& spec);
-
 // Room on the left of the image for the panels: the 3-D view's viewport starts here (fraction of width).
 inline constexpr double kPanelWidthFraction = 0.34;
 
-// Perspective camera on the orbit around frame.target; at zoom 1 a sphere of 1.25 frame.radius fills the
-// view's height.
-scene::Camera orbit_camera(const Orbit& orbit, const SceneFrame& frame);
+// Bounds of the case's wings (and mirror images) over one beat of the prescribed motion (32 poses; the
+// undeformed shape: twist and deflection left out).
+scene::Bounds wing_reach(const CaseSpec& spec);
 
-// Colour of `value` on a diverging blue-white-red map over [-limit, limit].
-scene::Colour diverging_colour(double value, double limit);
+scene::WingField wing_field(Field field);
+scene::CameraOrbit camera_orbit(const Orbit& orbit);  // distance 1 / zoom
 
-// The field of panel (i, j) of `wing`, in the colour bar's unit (deflection in mm: the mean of its corners).
-double panel_field(const WingSnapshot& wing, Field field, int i, int j);
-
-scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, const SceneFrame& frame);
+// `scales` are the run's colour ranges with the framing replaced by wing_reach(); `aspect` is the image's
+// width / height; `right` the viewport's right edge (fraction of width: less than 1 leaves room for a
+// caption's panel).
+scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, const scene::WingSceneScales& scales,
+                           double aspect, double right = 1.0);
 
 }  // namespace flapsim::ui

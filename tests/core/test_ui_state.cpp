@@ -294,50 +294,56 @@ AeroSnapshot flat_snapshot() {
   return s;
 }
 
+scene::WingSceneScales scales_of(const AeroSnapshot& snap) {
+  scene::WingSceneScaler scaler(scene::WingField::DeltaCp);
+  scaler.add(snap);
+  return scaler.scales();
+}
+
 TEST(SessionScene, DrawsTheWingAndWakeAsTheStateSays) {
   const AeroSnapshot snap = flat_snapshot();
-  const ui::SceneFrame frame{{0.01, 0.03, 0}, 0.05};
   ui::UiState state;
-  scene::Scene s = ui::session_scene(snap, state, frame);
-  EXPECT_EQ(s.triangle_count(), 12u);  // 2 per panel
-  // Panel edges: 3 x 3 spanwise + 2 x 4 chordwise; wake: per row 3 spanwise + 4 streamwise.
-  EXPECT_EQ(s.segments.size(), 17u + 14u);
-  ASSERT_TRUE(s.colour_bar);
-  EXPECT_EQ(s.colour_bar->max, 3.0);  // |delta Cp| up to 3
-  EXPECT_EQ(s.colour_bar->title, "delta Cp");
-  EXPECT_EQ(*s.time, 0.25);
+  const scene::Scene all = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  EXPECT_EQ(all.colour_bar->title, scene::field_title(scene::WingField::DeltaCp));
+  EXPECT_EQ(*all.time, 0.25);
+  EXPECT_EQ(all.camera.viewport.left, ui::kPanelWidthFraction);  // right of the panels
 
-  ui::apply_settings(state, {{"wake_visible", false}, {"panel_edges", false}, {"field", "circulation"}}, "test");
-  s = ui::session_scene(snap, state, frame);
-  EXPECT_TRUE(s.segments.empty());
-  EXPECT_NEAR(s.colour_bar->max, 0.5, 1e-15);
-  // The panel with the largest circulation is drawn in the map's warm end.
-  EXPECT_EQ(s.triangles[3 * 2 * 5].colour, ui::diverging_colour(1, 1));
+  ui::apply_settings(state, {{"wake_visible", false}}, "test");
+  const scene::Scene no_wake = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  // The wake's lines: (wake_rows + 1) n_span spanwise + wake_rows (n_span + 1) streamwise (wing_scene.hpp).
+  EXPECT_EQ(all.segments.size() - no_wake.segments.size(), 3u * 3 + 2u * 4);
+  ui::apply_settings(state, {{"panel_edges", false}, {"field", "circulation"}}, "test");
+  const scene::Scene bare = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  EXPECT_EQ(no_wake.segments.size() - bare.segments.size(), 2u * 4 + 3u * 3);  // n_c (n_s + 1) + n_s (n_c + 1)
+  EXPECT_EQ(bare.colour_bar->title, scene::field_title(scene::WingField::Circulation));
+  EXPECT_EQ(bare.triangle_count(), all.triangle_count());
 }
 
 TEST(SessionScene, TheCameraFramesTheWingsOverABeat) {
   // The pair of 0.1 m wings flaps with phi = 5 + 30 sin(w t) degrees about x through the root (y = 0):
   // symmetric about y = 0, reaching y = +-0.1 at phi = 0 and z from 0.1 sin(-25 deg) to 0.1 sin(35 deg).
-  const ui::SceneFrame frame = ui::scene_frame(flap_case());
-  EXPECT_NEAR(frame.target.y(), 0.0, 1e-12);
-  // The pitch (10 deg) moves the chord's ends up or down by up to 0.05 sin(10 deg) = 0.009 m.
-  EXPECT_NEAR(frame.target.z(), 0.05 * (std::sin(35 * kDeg) + std::sin(-25 * kDeg)), 0.01);
-  EXPECT_GT(frame.radius, 0.1);
-  // Within the box of the flap's reach widened by the pitch's 0.009 m at each end: 0.068 x 0.2 x 0.118 m.
-  EXPECT_LT(frame.radius, 0.5 * std::sqrt(0.068 * 0.068 + 0.2 * 0.2 + 0.118 * 0.118));
+  const scene::Bounds reach = ui::wing_reach(flap_case());
+  // The 32 poses miss phi = 0 by at most 1/64 beat, 30 deg * 2 pi / 64 = 2.9 deg: 0.1 (1 - cos 2.9 deg) = 1.3e-4 m.
+  EXPECT_NEAR(reach.hi.y(), 0.1, 1.3e-4);
+  EXPECT_NEAR(reach.lo.y(), -0.1, 1.3e-4);
+  // The pitch (10 deg) moves the chord's ends up or down by up to 0.05 sin(10 deg) = 0.009 m; 32 poses a beat.
+  EXPECT_NEAR(reach.hi.z(), 0.1 * std::sin(35 * kDeg), 0.01);
+  EXPECT_NEAR(reach.lo.z(), 0.1 * std::sin(-25 * kDeg), 0.01);
 }
 
 TEST(SessionScene, TheOrbitMovesTheCamera) {
-  const ui::SceneFrame frame{{1, 2, 3}, 0.5};
-  ui::Orbit front{0, 0, 1};
-  const scene::Camera c = ui::orbit_camera(front, frame);
-  const double distance = 1.25 * 0.5 / std::sin(0.35);
-  EXPECT_NEAR((c.eye - Vec3(1 - distance, 2, 3)).norm(), 0, 1e-12);  // in front of the moth, on -x
-  ui::Orbit above_right{90, 60, 2};
-  const scene::Camera d = ui::orbit_camera(above_right, frame);
-  EXPECT_NEAR((d.eye - frame.target).norm(), 0.5 * distance, 1e-12);
-  EXPECT_NEAR(d.eye.y() - 2, 0.5 * distance * std::cos(M_PI / 3), 1e-12);
-  EXPECT_NEAR(d.eye.z() - 3, 0.5 * distance * std::sin(M_PI / 3), 1e-12);
+  const AeroSnapshot snap = flat_snapshot();
+  ui::UiState state;
+  const scene::Scene before = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  ui::apply_settings(state, {{"azimuth_deg", 0.0}, {"elevation_deg", 0.0}}, "test");
+  const scene::Scene front = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  // Azimuth 0, elevation 0: in front of the moth, on -x from the target.
+  const Vec3 to_eye = (front.camera.eye - front.camera.target).normalized();
+  EXPECT_NEAR((to_eye - Vec3(-1, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_GT((before.camera.eye - front.camera.eye).norm(), 1e-3);
+  ui::apply_settings(state, {{"zoom", 2.0}}, "test");
+  const scene::Scene near = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  EXPECT_NEAR((near.camera.eye - near.camera.target).norm(), 0.5 * (front.camera.eye - front.camera.target).norm(), 1e-12);
 }
 
 }  // namespace

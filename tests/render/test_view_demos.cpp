@@ -71,9 +71,9 @@ TEST_F(ViewDemo, WhyTheWakeMatters) {
   EXPECT_EQ(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1), "demo/frames\n");
   EXPECT_EQ(frames_in(dir_ / "demo/frames"), 80);  // 8 s at 10 frames a second
   // 3.5 s into the wake-free half: the free wake of 1.75 beats; and the same moment without a wake.
-  const auto wake = flapsim::test_support::read_png(dir_ / "demo/frames/frame-00035.png");
+  const auto wake = flapsim::test_support::read_png(dir_ / "demo/frames/frame_00035.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(wake, "demo_wake_free", gl_line(r.err)));
-  const auto none = flapsim::test_support::read_png(dir_ / "demo/frames/frame-00075.png");
+  const auto none = flapsim::test_support::read_png(dir_ / "demo/frames/frame_00075.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(none, "demo_wake_none", gl_line(r.err)));
 }
 
@@ -83,7 +83,7 @@ TEST_F(ViewDemo, Flexibility) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(frames_in(dir_ / "demo/frames"), 120);
   // The stiffest free wing, 2.5 s into its part.
-  const auto stiff = flapsim::test_support::read_png(dir_ / "demo/frames/frame-00115.png");
+  const auto stiff = flapsim::test_support::read_png(dir_ / "demo/frames/frame_00115.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(stiff, "demo_flexibility_stiff", gl_line(r.err)));
 }
 

@@ -124,11 +124,11 @@ TEST_F(ViewSessionTest, SavesTheFrameAndASequence) {
   }
   EXPECT_FALSE(session.recording());
   // 8 frames a second at one beat a second over the run's one beat (steps 0..8, t = 0 .. T): 9 frames.
-  const fs::path dir = options_.output_dir / "sequence-0000";
+  const fs::path dir = options_.output_dir / "sequence-0000" / "frames";
   int files = 0;
   for (const auto& f : fs::directory_iterator(dir)) files += f.path().extension() == ".png";
   EXPECT_EQ(files, 9);
-  EXPECT_TRUE(fs::exists(dir / "frame-00008.png"));
+  EXPECT_TRUE(fs::exists(dir / "frame_00008.png"));
 }
 
 TEST_F(ViewSessionTest, ABadSettingIsRefusedAndTheRunKept) {
