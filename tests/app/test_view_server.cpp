@@ -19,32 +19,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/small_flap_case.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* kCase = R"(
-name = "flap"
-[flow]
-speed = 3.0
-[wing]
-span = 0.2
-chord = 0.05
-symmetric = true
-[lattice]
-chordwise = 2
-spanwise = 4
-[motion]
-kind = "root_angles"
-frequency_hz = 10.0
-[motion.phi_deg]
-sin = [30.0]
-[wake]
-model = "free"
-[time]
-steps_per_cycle = 8
-cycles = 2
-)";
 
 // `flapsim view CASE --port 0` in a scratch directory, its URL read from its first line of output.
 class ViewServer : public ::testing::Test {
@@ -53,7 +33,7 @@ class ViewServer : public ::testing::Test {
     std::random_device rd;
     dir_ = fs::temp_directory_path() / ("flapsim-view-server-" + std::to_string(rd()) + std::to_string(rd()));
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "flap.toml") << kCase;
+    std::ofstream(dir_ / "flap.toml") << flapsim::test_support::small_flap_case_toml(2);
     int out[2];
     EXPECT_EQ(pipe(out), 0);
     pid_ = fork();

@@ -14,6 +14,7 @@
 #include "core/ui/session_scene.hpp"
 #include "core/ui/ui_state.hpp"
 #include "test_case_files.hpp"
+#include "tests/support/small_flap_case.hpp"
 
 namespace flapsim {
 namespace {
@@ -24,39 +25,7 @@ using ui::InputEvent;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// A small flapping pair: 2 x 3 panels per wing, 4 steps per beat.
-const char* kFlapCase = R"(
-name = "flap"
-[flow]
-speed = 3.0
-[wing]
-span = 0.2
-chord = 0.05
-symmetric = true
-[lattice]
-chordwise = 2
-spanwise = 3
-[motion]
-kind = "root_angles"
-frequency_hz = 10.0
-[motion.phi_deg]
-mean = 5.0
-sin = [30.0]
-[motion.theta_deg]
-mean = 0.0
-cos = [10.0]
-[wake]
-model = "free"
-[time]
-steps_per_cycle = 8
-cycles = %CYCLES%
-)";
-
-CaseSpec flap_case(int cycles = 1) {
-  std::string text = kFlapCase;
-  text.replace(text.find("%CYCLES%"), 8, std::to_string(cycles));
-  return parse_case(text, "/cases/flap.toml");
-}
+CaseSpec flap_case(int cycles = 1) { return parse_case(test_support::small_flap_case_toml(cycles), "/cases/flap.toml"); }
 
 TEST(ScaledSignal, ScalesTheSwingAboutTheMeanAndTheTime) {
   // f(t) = 0.3 + sin(2 pi 2 t): mean 0.3, amplitude 1, period 0.5 s.

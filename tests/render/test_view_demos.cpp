@@ -3,16 +3,12 @@
 // script stopping with one line and no output.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
-#include <sstream>
 #include <string>
 
 #include "tests/render/capture_check.hpp"
+#include "tests/render/command_test.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,48 +16,19 @@ namespace {
 
 const fs::path kDemos = fs::path(FLAPSIM_CAPTURES_DIR) / ".." / "assets" / "demos";
 
-class ViewDemo : public ::testing::Test {
+class ViewDemo : public flapsim::test_support::CommandTest {
  protected:
-  struct Run {
-    int status = -1;
-    std::string out, err;
-  };
-  ViewDemo() {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("flapsim-demo-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  ~ViewDemo() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  Run flapsim(const std::string& args) const {
-    const fs::path err_file = dir_ / "stderr.txt";
-    const std::string command = "cd '" + dir_.string() + "' && '" FLAPSIM_BINARY "' " + args + " 2>'" + err_file.string() + "'";
-    Run run;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[256];
-    while (std::fgets(buffer, sizeof buffer, pipe)) run.out += buffer;
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::stringstream err;
-    err << std::ifstream(err_file).rdbuf();
-    run.err = err.str();
-    fs::remove(err_file);
-    return run;
-  }
   // The GL line the command printed: "flapsim: OpenGL <description>".
   static std::string gl_line(const std::string& err) {
     const std::string tag = "flapsim: OpenGL ";
     const std::size_t at = err.find(tag);
     return at == std::string::npos ? "" : err.substr(at + tag.size(), err.find('\n', at) - at - tag.size());
   }
-  int frames_in(const fs::path& dir) const {
+  static int frames_in(const fs::path& dir) {
     int n = 0;
     for (const auto& f : fs::directory_iterator(dir)) n += f.path().extension() == ".png";
     return n;
   }
-  fs::path dir_;
 };
 
 TEST_F(ViewDemo, WhyTheWakeMatters) {
@@ -69,11 +36,11 @@ TEST_F(ViewDemo, WhyTheWakeMatters) {
                         "' --size 480x270 --gl osmesa -o demo");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1), "demo/frames\n");
-  EXPECT_EQ(frames_in(dir_ / "demo/frames"), 80);  // 8 s at 10 frames a second
+  EXPECT_EQ(frames_in(dir() / "demo/frames"), 80);  // 8 s at 10 frames a second
   // 3.5 s into the wake-free half: the free wake of 1.75 beats; and the same moment without a wake.
-  const auto wake = flapsim::test_support::read_png(dir_ / "demo/frames/frame_00035.png");
+  const auto wake = flapsim::test_support::read_png(dir() / "demo/frames/frame_00035.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(wake, "demo_wake_free", gl_line(r.err)));
-  const auto none = flapsim::test_support::read_png(dir_ / "demo/frames/frame_00075.png");
+  const auto none = flapsim::test_support::read_png(dir() / "demo/frames/frame_00075.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(none, "demo_wake_none", gl_line(r.err)));
 }
 
@@ -81,18 +48,18 @@ TEST_F(ViewDemo, Flexibility) {
   const Run r = flapsim("view --script '" + (kDemos / "flexibility.json").string() +
                         "' --size 480x270 --gl osmesa -o demo");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(frames_in(dir_ / "demo/frames"), 120);
+  EXPECT_EQ(frames_in(dir() / "demo/frames"), 120);
   // The stiffest free wing, 2.5 s into its part.
-  const auto stiff = flapsim::test_support::read_png(dir_ / "demo/frames/frame_00115.png");
+  const auto stiff = flapsim::test_support::read_png(dir() / "demo/frames/frame_00115.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(stiff, "demo_flexibility_stiff", gl_line(r.err)));
 }
 
 TEST_F(ViewDemo, ABadScriptStopsWithOneLineAndNoOutput) {
-  std::ofstream(dir_ / "bad.json") << R"({"duration_s": 1, "actions": [{"at_s": 0, "set": {"sped": 3}}]})";
+  std::ofstream(dir() / "bad.json") << R"({"duration_s": 1, "actions": [{"at_s": 0, "set": {"sped": 3}}]})";
   const Run r = flapsim("view --script bad.json --size 480x270 --gl osmesa -o demo");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("flapsim: error: bad.json: actions[0]: unknown setting \"sped\""), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "demo"));
+  EXPECT_FALSE(fs::exists(dir() / "demo"));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "core/common/errors.hpp"
 #include "render/view_session.hpp"
 #include "tests/render/image_compare.hpp"
+#include "tests/support/small_flap_case.hpp"
 
 namespace flapsim::render {
 namespace {
@@ -16,30 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using ui::InputEvent;
 
-const char* kCase = R"(
-name = "flap"
-[flow]
-speed = 3.0
-[wing]
-span = 0.2
-chord = 0.05
-symmetric = true
-[lattice]
-chordwise = 2
-spanwise = 4
-[motion]
-kind = "root_angles"
-frequency_hz = 10.0
-[motion.phi_deg]
-sin = [30.0]
-[motion.theta_deg]
-cos = [10.0]
-[wake]
-model = "free"
-[time]
-steps_per_cycle = 8
-cycles = 1
-)";
 
 InputEvent pointer(InputEvent::Type type, double x, double y) {
   InputEvent e;
@@ -78,7 +55,7 @@ class ViewSessionTest : public ::testing::Test {
 };
 
 TEST_F(ViewSessionTest, DraggingTheSpeedSliderRerunsAndChangesTheFrame) {
-  ViewSession session(parse_case(kCase, "/cases/flap.toml"), options_);
+  ViewSession session(parse_case(test_support::small_flap_case_toml(1), "/cases/flap.toml"), options_);
   session.settle();
   session.frame({}, 0);  // lays the panels out
   const Image before = session.frame({}, 0);
@@ -108,7 +85,7 @@ TEST_F(ViewSessionTest, DraggingTheSpeedSliderRerunsAndChangesTheFrame) {
 }
 
 TEST_F(ViewSessionTest, SavesTheFrameAndASequence) {
-  ViewSession session(parse_case(kCase, "/cases/flap.toml"), options_);
+  ViewSession session(parse_case(test_support::small_flap_case_toml(1), "/cases/flap.toml"), options_);
   session.settle();
   session.frame({}, 0);
   const fs::path frame = session.save_frame();
@@ -132,7 +109,7 @@ TEST_F(ViewSessionTest, SavesTheFrameAndASequence) {
 }
 
 TEST_F(ViewSessionTest, ABadSettingIsRefusedAndTheRunKept) {
-  ViewSession session(parse_case(kCase, "/cases/flap.toml"), options_);
+  ViewSession session(parse_case(test_support::small_flap_case_toml(1), "/cases/flap.toml"), options_);
   session.settle();
   EXPECT_THROW(session.apply({{"wing", "free"}}, "demo.json: actions[1]"), InputError);
   EXPECT_EQ(session.state().parameters.wing, WingCondition::Forced);
