@@ -1,5 +1,5 @@
-// Where the frames of an animation go, one image at a time with its simulation time: a PNG sequence here,
-// a video encoder's sink elsewhere (`flapsim render --video`).
+// Where the frames of an animation go, one image at a time in time order with its simulation time: a PNG
+// sequence here, an MP4 file in video_sink.hpp (`flapsim render --video`).
 #pragma once
 
 #include <filesystem>
@@ -13,6 +13,8 @@ class FrameSink {
  public:
   virtual ~FrameSink() = default;
   virtual void add(const Image& frame, double t) = 0;  // t: simulation time, s
+  // Completes the output (an unfinished sink leaves none behind).
+  virtual void finish() {}
 };
 
 // DIR/frame_00000.png, frame_00001.png, ... in the order added; the directory is created if missing.
