@@ -5,6 +5,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/model/wing_model.hpp"
+#include "render/video_sink.hpp"
 
 namespace flapsim::render {
 namespace {
@@ -81,6 +82,7 @@ bool ViewSession::change(const ui::UiState& next, const UiRequests& requests) {
   else if (requests.rerun) runs_.start(spec_);
   if (requests.save_frame) save_frame();
   if (requests.save_sequence) save_sequence();
+  if (requests.save_video) save_video();
   return accepted;
 }
 
@@ -101,24 +103,42 @@ std::filesystem::path ViewSession::save_frame() {
   return path;
 }
 
+void ViewSession::start_recording(std::unique_ptr<FrameSink> sink, std::filesystem::path path) {
+  recording_ = std::move(sink);
+  recording_path_ = std::move(path);
+  recorded_ = 0;
+  state_.playback.time = 0;
+  message_ = "saving " + recording_path_.string();
+}
+
 void ViewSession::save_sequence() {
   end_recording(false);
   char name[32];
   std::snprintf(name, sizeof name, "sequence-%04d", saved_sequences_++);
   recording_out_ = std::make_unique<StagedOutput>(options_.output_dir / name);
-  recording_ = std::make_unique<PngSequenceSink>(recording_out_->file("frames"));
-  state_.playback.time = 0;
-  message_ = "saving " + recording_out_->target().string();
+  start_recording(std::make_unique<PngSequenceSink>(recording_out_->file("frames")),
+                  recording_out_->target() / "frames");
+}
+
+void ViewSession::save_video() {
+  end_recording(false);
+  std::filesystem::create_directories(options_.output_dir);
+  char name[32];
+  std::snprintf(name, sizeof name, "video-%04d.mp4", saved_videos_++);
+  const std::filesystem::path path = options_.output_dir / name;
+  start_recording(std::make_unique<VideoSink>(path, options_.width, options_.height,
+                                              static_cast<int>(std::lround(options_.recording_fps))),
+                  path);
 }
 
 void ViewSession::end_recording(bool keep) {
   if (!recording_) return;
   if (keep) {
-    recording_out_->commit();
-    message_ = "saved " + std::to_string(recording_->frames()) + " frames in " +
-               (recording_out_->target() / "frames").string();
+    recording_->finish();
+    if (recording_out_) recording_out_->commit();
+    message_ = "saved " + std::to_string(recorded_) + " frames in " + recording_path_.string();
   }
-  recording_.reset();
+  recording_.reset();      // an unfinished video removes its partial file
   recording_out_.reset();  // not committed: removed
 }
 
@@ -146,6 +166,7 @@ SessionStatus ViewSession::status() const {
     } catch (const std::exception&) {  // the message is shown once current_scene() finds it
     }
   }
+  s.video = true;
   s.message = message_;
   if (const auto snap = runs_.snapshot_at(state_.playback.time)) s.readout = force_readout(*snap);
   return s;
@@ -207,7 +228,7 @@ Image ViewSession::frame(const std::vector<ui::InputEvent>& events, double wall_
   if (recording_) {
     // Frame k of the sequence at t = k / fps of playback.
     const double beat = std::isfinite(period()) ? period() : std::max(end, 1e-9);
-    const double t = recording_->frames() / options_.recording_fps * state_.playback.beats_per_second * beat;
+    const double t = recorded_ / options_.recording_fps * state_.playback.beats_per_second * beat;
     const bool reached = t <= end + 1e-9 * beat;  // the run has got there (rounding aside)
     if (run_done && !reached) {
       end_recording(true);
@@ -222,7 +243,10 @@ Image ViewSession::frame(const std::vector<ui::InputEvent>& events, double wall_
   panels_.update(state_, status(), {});
   const scene::Scene scene = current_scene();
   last_ = renderer_.render(scene, [this] { painter_.draw(); });
-  if (record) recording_->add(last_, state_.playback.time);
+  if (record) {
+    recording_->add(last_, state_.playback.time);
+    ++recorded_;
+  }
   return last_;
 }
 

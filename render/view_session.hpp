@@ -43,8 +43,9 @@ class ViewSession {
   Image frame(const std::vector<ui::InputEvent>& events, double wall_seconds);
   // A script's settings (ui::apply_settings keys), acted on the same way. Throws InputError naming `where`.
   void apply(const nlohmann::json& settings, const std::string& where);
-  // Starts saving a PNG sequence from t = 0 to the end of the run at the playback rate.
+  // Starts saving a PNG sequence, or an MP4 (H.264), from t = 0 to the end of the run at the playback rate.
   void save_sequence();
+  void save_video();
   // Writes the last frame drawn as <output_dir>/frame-<k>.png; returns its path.
   std::filesystem::path save_frame();
   // Ends a sequence being saved: kept (finish) or removed.
@@ -76,6 +77,7 @@ class ViewSession {
   scene::WingSceneScales run_scales(const AeroSnapshot& shown);
   double period() const;
   double aspect() const;  // of the image
+  void start_recording(std::unique_ptr<FrameSink> sink, std::filesystem::path path);
 
   CaseSpec base_;
   CaseSpec spec_;  // base_ with the current parameters
@@ -95,9 +97,13 @@ class ViewSession {
   UiPanels panels_;
   UiPanelsPainter painter_;
   Image last_;
-  // A sequence being saved: its frames go into a staging directory moved into place when it is done.
+  // A sequence or video being saved: a PNG sequence goes into a staging directory moved into place when
+  // it is done; an MP4 is a partial file until finished (render/video_encoder.hpp).
   std::unique_ptr<StagedOutput> recording_out_;
-  std::unique_ptr<PngSequenceSink> recording_;
+  std::unique_ptr<FrameSink> recording_;
+  std::filesystem::path recording_path_;
+  int recorded_ = 0;
+  int saved_videos_ = 0;
   int saved_frames_ = 0, saved_sequences_ = 0;
   std::string message_;
   std::string caption_;

@@ -106,6 +106,14 @@ TEST_F(ViewSessionTest, SavesTheFrameAndASequence) {
   for (const auto& f : fs::directory_iterator(dir)) files += f.path().extension() == ".png";
   EXPECT_EQ(files, 9);
   EXPECT_TRUE(fs::exists(dir / "frame_00008.png"));
+
+  session.save_video();
+  for (int k = 0; session.recording() && k < 100; ++k) session.frame({}, 0.125);
+  EXPECT_FALSE(session.recording());
+  EXPECT_GT(fs::file_size(options_.output_dir / "video-0000.mp4"), 0u);
+  std::size_t entries = 0;
+  for (const auto& f : fs::directory_iterator(options_.output_dir)) entries += f.path().filename().string().starts_with(".");
+  EXPECT_EQ(entries, 0u);  // no partial file or staging directory left
 }
 
 TEST_F(ViewSessionTest, ABadSettingIsRefusedAndTheRunKept) {
