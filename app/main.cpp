@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
 #if FLAPSIM_WITH_RENDER
   register_render_command(app, action);
 #endif
+  register_view_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -185,6 +185,8 @@ Bounds add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSce
   return b;
 }
 
+}  // namespace
+
 // Looks at the centre of `framing` from the orbit's direction, just far enough (times its distance) that
 // every corner of the bounds is inside the field of view (vertical fov_y, horizontal from the aspect).
 Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspect, const Viewport& viewport) {
@@ -213,6 +215,8 @@ Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspe
   c.eye = centre + distance * to_eye;
   return c;
 }
+
+namespace {
 
 std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingSceneScales& scales) {
   using K = LegendEntry::Kind;
@@ -343,6 +347,7 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
     }
     scene.panel = std::move(panel);
   }
+  if (options.viewport) viewport = *options.viewport;
   const double aspect = static_cast<double>(options.width_px) / options.height_px;
   scene.camera = orbit_camera(options.camera, framing, aspect, viewport);
   return scene;

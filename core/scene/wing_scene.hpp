@@ -50,12 +50,17 @@ struct WingSceneOptions {
   int width_px = 1280, height_px = 720;  // the image's size: the view's aspect, the plot strip's height
   Vec3 freestream{1, 0, 0};               // V_inf in {i}, m/s: the arrow's direction and label
   std::optional<Panel> panel;             // title, rows and plot from the caller; a "time (step)" row added
+  std::optional<Viewport> viewport;       // of the 3-D view; default: the image, less the panel's room
 };
 
 // With a panel the 3-D view takes the left 56 % of the image and the panel the rest; a plot goes in a
 // strip under the view, kPlotStripPx (at UI scale 1) or at most half the image high.
 constexpr double kViewShareBesidePanel = 0.56;
 constexpr double kPlotStripPx = 130;
+
+// Looks at the centre of `framing` from the orbit's direction, just far enough (times its distance) that
+// every corner of the bounds is inside the field of view (vertical fov_y, horizontal from the aspect).
+Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspect, const Viewport& viewport);
 
 // Colour ranges and the camera's framing of a whole animation.
 struct WingSceneScales {

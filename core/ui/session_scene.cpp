@@ -1,0 +1,54 @@
+#include "core/ui/session_scene.hpp"
+
+#include <cmath>
+
+#include "core/case/case_model.hpp"
+
+namespace flapsim::ui {
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+constexpr int kReachSamples = 32;
+}  // namespace
+
+scene::Bounds wing_reach(const CaseSpec& spec) {
+  const CaseModel model = build_case_model(spec);
+  const double period = model.motion->period();
+  const int samples = std::isfinite(period) ? kReachSamples : 1;
+  scene::Bounds b;
+  for (int k = 0; k < samples; ++k) {
+    const WingPose pose = model.motion->pose(std::isfinite(period) ? period * k / samples : 0.0);
+    for (const Vec3& r_a : model.lattice.corners) {
+      const Vec3 p = pose.origin + pose.T_ia * r_a;
+      b.add(p);
+      if (spec.wing.symmetric) b.add(Vec3(p.x(), -p.y(), p.z()));
+    }
+  }
+  return b;
+}
+
+scene::WingField wing_field(Field field) {
+  switch (field) {
+    case Field::DeltaCp: return scene::WingField::DeltaCp;
+    case Field::Circulation: return scene::WingField::Circulation;
+    case Field::Deflection: return scene::WingField::Deflection;
+  }
+  return scene::WingField::DeltaCp;
+}
+
+scene::CameraOrbit camera_orbit(const Orbit& orbit) {
+  return {orbit.azimuth_deg * kDeg, orbit.elevation_deg * kDeg, 1.0 / orbit.zoom};
+}
+
+scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, const scene::WingSceneScales& scales,
+                           double aspect, double right) {
+  scene::WingSceneOptions o;
+  o.field = wing_field(state.draw.field);
+  o.wake_lines = state.draw.wake;
+  o.wireframe = state.draw.panel_edges;
+  o.camera = camera_orbit(state.orbit);
+  o.aspect = aspect;
+  o.viewport = scene::Viewport{kPanelWidthFraction, 0, right, 1};
+  return scene::wing_scene(snapshot, o, scales);
+}
+
+}  // namespace flapsim::ui
