@@ -46,7 +46,9 @@ scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, c
   o.wake_lines = state.draw.wake;
   o.wireframe = state.draw.panel_edges;
   o.camera = camera_orbit(state.orbit);
-  o.aspect = aspect;
+  // No panel in the scene (the session's ImGui panels are drawn over it): only the image's aspect matters.
+  o.height_px = 1000;
+  o.width_px = static_cast<int>(std::lround(1000 * aspect));
   o.viewport = scene::Viewport{kPanelWidthFraction, 0, right, 1};
   return scene::wing_scene(snapshot, o, scales);
 }
