@@ -4,19 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "render/ui_panels.hpp"
+#include "tests/render/pointer_events.hpp"
 
 namespace flapsim::render {
 namespace {
 
 using ui::InputEvent;
 
-InputEvent pointer(InputEvent::Type type, double x, double y) {
-  InputEvent e;
-  e.type = type;
-  e.x = x;
-  e.y = y;
-  return e;
-}
+using test_support::pointer;
 InputEvent move(double x, double y) { return pointer(InputEvent::Type::PointerMove, x, y); }
 InputEvent down(double x, double y) { return pointer(InputEvent::Type::PointerDown, x, y); }
 InputEvent up(double x, double y) { return pointer(InputEvent::Type::PointerUp, x, y); }

@@ -8,6 +8,7 @@
 #include "core/case/case_spec.hpp"
 #include "core/common/errors.hpp"
 #include "render/view_session.hpp"
+#include "tests/render/pointer_events.hpp"
 #include "tests/render/image_compare.hpp"
 #include "tests/support/small_flap_case.hpp"
 
@@ -17,14 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using ui::InputEvent;
 
-
-InputEvent pointer(InputEvent::Type type, double x, double y) {
-  InputEvent e;
-  e.type = type;
-  e.x = x;
-  e.y = y;
-  return e;
-}
+using test_support::pointer;
 
 // How many pixels differ between two images of the same size.
 int differing_pixels(const Image& a, const Image& b) {
