@@ -36,6 +36,8 @@ void register_render_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_flag("!--no-panels", r.panels, "No panel (case, time, step, force history)");
   cmd->add_flag("!--no-wake", r.wake, "Do not draw the wake");
+  cmd->add_flag("!--no-veins", r.veins, "Do not draw the veins of a case with [structure]");
+  cmd->add_flag("!--no-nodes", r.nodes, "Do not draw the structural nodes of a case with [structure]");
   cmd->add_option("--gl", r.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();
   cmd->add_option("--cycles", r.cycles, "Run this many wing beats instead of the case's length");
   cmd->add_option("--duration", r.duration_s, "Run this many seconds instead of the case's length");

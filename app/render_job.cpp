@@ -52,6 +52,7 @@ RenderSettings check_options(const RenderRequest& r) {
   s.scene.camera.distance = r.distance;
   s.scene.width_px = s.width, s.scene.height_px = s.height;
   s.scene.wake_lines = r.wake;
+  s.scene.veins = r.veins, s.scene.nodes = r.nodes;
   require_positive(r.fps, "--fps");
   if (r.slowdown) require_positive(*r.slowdown, "--slowdown");
   if (r.cycles && r.duration_s) throw InputError("--cycles and --duration: give at most one");

@@ -125,6 +125,8 @@ void draw_section(Layout& layout, ui::DrawOptions& d, const SessionStatus& s) {
   checkbox(layout, "show wake", &d.wake);
   ImGui::SameLine();
   checkbox(layout, "panel edges", &d.panel_edges);
+  ImGui::SameLine();
+  checkbox(layout, "veins", &d.veins);
   if (s.modes.empty()) ImGui::BeginDisabled();
   checkbox(layout, "mode shapes", &d.modes);
   if (!s.modes.empty()) {

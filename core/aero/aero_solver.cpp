@@ -660,6 +660,7 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
     o.n_span = s.n_span;
     o.wake_rows = s.wake_rows;
     const Mat3 M = image ? kMirror : Mat3::Identity();
+    o.placement = {M * ws.pose.T_ia, M * ws.pose.origin};
     o.corners.resize(ws.lattice.corners.size());
     for (std::size_t n = 0; n < o.corners.size(); ++n) o.corners[n] = M * ws.lattice.corners[n];
     o.circulation = ws.circulation;

@@ -1,6 +1,8 @@
 // The aerodynamic state at one step as plain arrays: what the renderer draws and the writers write.
 #pragma once
 
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,21 @@
 #include "core/common/types.hpp"
 
 namespace flapsim {
+
+// Where a wing's axes {a} are in {i} at the step: r_i = origin + T_ia r_a. A mirror image's T_ia has the
+// reflection y -> -y folded in (determinant -1), so a point given in the real wing's {a} lands on the image.
+struct WingPlacement {
+  Mat3 T_ia = Mat3::Identity();
+  Vec3 origin = Vec3::Zero();  // m
+
+  Vec3 to_inertial(const Vec3& r_a) const { return origin + T_ia * r_a; }
+};
+
+// A wing's structural model as drawn: its nodes at rest and its veins (the beam elements).
+struct WingStructure {
+  std::vector<Vec3> nodes;                 // at rest in {a}, m, (n_nodes)
+  std::vector<std::array<int, 2>> veins;   // indices into nodes, (n_veins)
+};
 
 struct WingSnapshot {
   std::string name;
@@ -20,6 +37,10 @@ struct WingSnapshot {
   std::vector<double> delta_cp;          // (n_chord x n_span): (p_lower - p_upper) / q_ref
   std::vector<double> deflection;        // (n_chord+1) x (n_span+1): elastic displacement of the corners
                                          // along the wing's normal (z_a), m; empty for a rigid wing
+  WingPlacement placement;               // of {a} at this step (identity in files written before it)
+  std::shared_ptr<const WingStructure> structure;  // null without a structure model
+  std::vector<Vec3> node_displacement;   // of structure->nodes in {a}, (n_nodes), m: elastic (free wing) or
+                                         // the prescribed twist; empty when the nodes stay at rest
   std::vector<Vec3> wake_nodes;          // in {i}, (wake_rows+1) x (n_span+1); row 0 is the shed row behind
                                          // the trailing edge, then the wake from newest to oldest
   std::vector<double> wake_circulation;  // (wake_rows x n_span), row 0 newest

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "core/case/structure_snapshot.hpp"
 #include "core/case/toml_section.hpp"
 #include "core/common/errors.hpp"
 #include "core/output/aero_frames.hpp"
@@ -37,6 +38,7 @@ CaseRun::CaseRun(CaseSpec spec) : spec_(std::move(spec)), model_(build_case_mode
     if (spec_.structure) {
       const WingModel wing = load_wing_model(spec_.structure->model_or_moth());
       wing_mass_ = fe_mass_properties(wing);
+      structure_ = std::make_shared<const WingStructure>(wing_structure(wing));
       if (spec_.coupling.condition == WingCondition::Free)
         coupler_ = std::make_unique<FreeWingCoupler>(*solver_, assemble_fe_model(wing, *spec_.structure), spec_.coupling);
     }
@@ -111,12 +113,17 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
         beat.iterations = 1;
       }
       solver_->commit(&snapshot);
+      // The right wing and its mirror image deform alike (their {a} differ by the reflection).
       if (coupler_) {
-        // The right wing and its mirror image deflect alike.
         const std::vector<double> w = coupler_->wing().corner_deflection(coupler_->deflection());
         for (WingSnapshot& wing : snapshot.wings) wing.deflection = w;
-        coupler_->accept();
       }
+      if (structure_) {
+        const std::vector<Vec3> d = coupler_ ? coupler_->wing().node_translation(coupler_->deflection())
+                                             : prescribed_displacement(*structure_, *model_.motion, snapshot.time);
+        for (WingSnapshot& wing : snapshot.wings) wing.structure = structure_, wing.node_displacement = d;
+      }
+      if (coupler_) coupler_->accept();
       ForceRow row{snapshot.step, snapshot.time, snapshot.totals};
       if (k == options.fault_step) row.loads.force_i.x() = std::numeric_limits<double>::quiet_NaN();
       if (!row.finite())

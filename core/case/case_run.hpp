@@ -1,7 +1,8 @@
 // A case run through the unsteady vortex-lattice solver into an output directory: forces.csv row by row,
 // snapshots.bin frame by frame, wing_beat.csv for root-angle motions, summary.json at the end
 // (docs/outputs.md). With [structure] the wing's mass gives the inertial force; with [coupling] wing =
-// "free" each step iterates the elastic deflection (core/coupling/free_wing_coupler.hpp). Everything is
+// "free" each step iterates the elastic deflection (core/coupling/free_wing_coupler.hpp); the snapshots
+// then carry the structure and where its nodes are (core/case/structure_snapshot.hpp). Everything is
 // validated when the CaseRun is made, before anything is written.
 #pragma once
 
@@ -49,6 +50,7 @@ class CaseRun {
   CaseModel model_;
   std::unique_ptr<AeroSolver> solver_;
   std::optional<FeMassProperties> wing_mass_;  // with [structure]: of the right wing
+  std::shared_ptr<const WingStructure> structure_;  // with [structure]: drawn on every wing of the snapshots
   std::unique_ptr<FreeWingCoupler> coupler_;   // a free wing
 };
 

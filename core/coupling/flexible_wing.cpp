@@ -41,6 +41,13 @@ Eigen::VectorXd FlexibleWing::node_deflection(const Eigen::VectorXd& q) const {
   return fe_.dofs.scatter(q).row(static_cast<int>(Dof::W)).transpose();
 }
 
+std::vector<Vec3> FlexibleWing::node_translation(const Eigen::VectorXd& q) const {
+  const NodalField d = fe_.dofs.scatter(q);
+  std::vector<Vec3> out(d.cols());
+  for (int n = 0; n < d.cols(); ++n) out[n] = d.col(n).head<3>();
+  return out;
+}
+
 std::vector<double> FlexibleWing::corner_deflection(const Eigen::VectorXd& q) const {
   const Eigen::VectorXd w = to_corners_ * node_deflection(q);
   return {w.data(), w.data() + w.size()};

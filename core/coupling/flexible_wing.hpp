@@ -28,7 +28,10 @@ class FlexibleWing {
 
   // Out-of-plane deflection of every structural node for the dof vector q, (n_nodes); clamped: 0.
   Eigen::VectorXd node_deflection(const Eigen::VectorXd& q) const;
-  // The same at the lattice corners (T_p), (n_chord+1) x (n_span+1).
+  // Translation (u, v, w) of every structural node in {a} for the dof vector q, (n_nodes); inactive
+  // freedoms and clamped nodes: 0.
+  std::vector<Vec3> node_translation(const Eigen::VectorXd& q) const;
+  // The out-of-plane deflection at the lattice corners (T_p), (n_chord+1) x (n_span+1).
   std::vector<double> corner_deflection(const Eigen::VectorXd& q) const;
   // The deformed lattice in {a} (Eq. 14, q_ap = T_p q_s) with its corner velocities from the rate of q.
   void shape(const Eigen::VectorXd& q, const Eigen::VectorXd& q_rate, WingShape& out) const;

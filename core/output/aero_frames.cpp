@@ -1,5 +1,8 @@
 #include "core/output/aero_frames.hpp"
 
+#include <array>
+#include <memory>
+
 #include "core/common/errors.hpp"
 
 namespace flapsim {
@@ -7,8 +10,9 @@ namespace {
 
 std::string wing_key(std::size_t k, const char* field) { return "wing" + std::to_string(k) + "." + field; }
 
-SnapshotArray points(std::string name, const std::vector<Vec3>& p, std::uint32_t rows, std::uint32_t cols) {
-  SnapshotArray a{std::move(name), SnapshotType::Float32, {rows, cols, 3}, {}};
+// `dims` ends in 3: the x, y, z of each point.
+SnapshotArray points(std::string name, const std::vector<Vec3>& p, std::vector<std::uint32_t> dims) {
+  SnapshotArray a{std::move(name), SnapshotType::Float32, std::move(dims), {}};
   a.values.reserve(p.size() * 3);
   for (const Vec3& v : p) a.values.insert(a.values.end(), {v.x(), v.y(), v.z()});
   return a;
@@ -44,12 +48,51 @@ std::vector<Vec3> to_points(const std::vector<double>& v) {
 
 Vec3 to_vec(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
 
+nlohmann::json structure_json(const WingStructure& s) {
+  nlohmann::json nodes = nlohmann::json::array(), veins = nlohmann::json::array();
+  for (const Vec3& p : s.nodes) nodes.push_back(xyz(p));
+  for (const auto& v : s.veins) veins.push_back(v);
+  return {{"nodes", nodes}, {"veins", veins}};
+}
+
+// The inverse of structure_json(); a vein naming a node that is not there is an InputError.
+std::shared_ptr<const WingStructure> structure_of(const nlohmann::json& j, const std::string& where) {
+  auto s = std::make_shared<WingStructure>();
+  for (const auto& p : j.at("nodes")) s->nodes.push_back(to_vec(p.get<std::vector<double>>()));
+  for (const auto& v : j.at("veins")) {
+    const auto ends = v.get<std::array<int, 2>>();
+    for (int n : ends)
+      if (n < 0 || n >= static_cast<int>(s->nodes.size()))
+        throw InputError(where, 0, "a vein names node " + std::to_string(n) + " of " + std::to_string(s->nodes.size()));
+    s->veins.push_back(ends);
+  }
+  return s;
+}
+
+// Rows 0-2 T_ia, row 3 the origin.
+std::vector<double> placement_values(const WingPlacement& p) {
+  std::vector<double> v;
+  for (int r = 0; r < 3; ++r) v.insert(v.end(), {p.T_ia(r, 0), p.T_ia(r, 1), p.T_ia(r, 2)});
+  v.insert(v.end(), {p.origin.x(), p.origin.y(), p.origin.z()});
+  return v;
+}
+
+WingPlacement placement_of(const std::vector<double>& v) {
+  WingPlacement p;
+  for (int r = 0; r < 3; ++r) p.T_ia.row(r) << v[3 * r], v[3 * r + 1], v[3 * r + 2];
+  p.origin = Vec3(v[9], v[10], v[11]);
+  return p;
+}
+
 }  // namespace
 
 nlohmann::json aero_frames_metadata(const AeroSnapshot& first, const std::string& case_name, double dt, int steps) {
   nlohmann::json wings = nlohmann::json::array();
-  for (const WingSnapshot& w : first.wings)
-    wings.push_back({{"name", w.name}, {"image", w.image}, {"source", w.source}, {"n_chord", w.n_chord}, {"n_span", w.n_span}});
+  for (const WingSnapshot& w : first.wings) {
+    nlohmann::json j = {{"name", w.name}, {"image", w.image}, {"source", w.source}, {"n_chord", w.n_chord}, {"n_span", w.n_span}};
+    if (w.structure) j["structure"] = structure_json(*w.structure);
+    wings.push_back(std::move(j));
+  }
   return {{"format", "flapsim snapshots"}, {"case", case_name}, {"dt", dt}, {"steps", steps}, {"wings", wings}};
 }
 
@@ -61,11 +104,15 @@ SnapshotFrame aero_frame(const AeroSnapshot& s) {
     const WingSnapshot& w = s.wings[k];
     const auto nc = static_cast<std::uint32_t>(w.n_chord), ns = static_cast<std::uint32_t>(w.n_span),
                nw = static_cast<std::uint32_t>(w.wake_rows);
-    f.arrays.push_back(points(wing_key(k, "corners"), w.corners, nc + 1, ns + 1));
+    f.arrays.push_back(points(wing_key(k, "corners"), w.corners, {nc + 1, ns + 1, 3}));
     f.arrays.push_back(scalars(wing_key(k, "circulation"), w.circulation, nc, ns));
     f.arrays.push_back(scalars(wing_key(k, "delta_cp"), w.delta_cp, nc, ns));
     if (!w.deflection.empty()) f.arrays.push_back(scalars(wing_key(k, "deflection"), w.deflection, nc + 1, ns + 1));
-    f.arrays.push_back(points(wing_key(k, "wake_nodes"), w.wake_nodes, nw + 1, ns + 1));
+    f.arrays.push_back({wing_key(k, "placement"), SnapshotType::Float64, {4, 3}, placement_values(w.placement)});
+    if (!w.node_displacement.empty())
+      f.arrays.push_back(points(wing_key(k, "node_displacement"), w.node_displacement,
+                                {static_cast<std::uint32_t>(w.node_displacement.size()), 3}));
+    f.arrays.push_back(points(wing_key(k, "wake_nodes"), w.wake_nodes, {nw + 1, ns + 1, 3}));
     f.arrays.push_back(scalars(wing_key(k, "wake_circulation"), w.wake_circulation, nw, ns));
     f.arrays.push_back(exact(wing_key(k, "force"), xyz(w.loads.force_i)));
     f.arrays.push_back(exact(wing_key(k, "moment"), xyz(w.loads.moment_i)));
@@ -98,6 +145,13 @@ AeroSnapshot aero_snapshot(const SnapshotFrame& f, const nlohmann::json& metadat
     w.circulation = values(f, wing_key(k, "circulation"), panels);
     w.delta_cp = values(f, wing_key(k, "delta_cp"), panels);
     if (f.find(wing_key(k, "deflection"))) w.deflection = values(f, wing_key(k, "deflection"), nodes);
+    if (f.find(wing_key(k, "placement")) || wings[k].contains("structure"))
+      w.placement = placement_of(values(f, wing_key(k, "placement"), 12));
+    if (wings[k].contains("structure")) {
+      w.structure = structure_of(wings[k]["structure"], "snapshot metadata, wing " + std::to_string(k));
+      if (f.find(wing_key(k, "node_displacement")))
+        w.node_displacement = to_points(values(f, wing_key(k, "node_displacement"), 3 * w.structure->nodes.size()));
+    }
     const SnapshotArray* wake = f.find(wing_key(k, "wake_circulation"));
     w.wake_rows = wake && !wake->dims.empty() ? static_cast<int>(wake->dims[0]) : 0;
     w.wake_nodes = to_points(values(f, wing_key(k, "wake_nodes"), 3 * (w.wake_rows + 1) * (w.n_span + 1)));

@@ -13,14 +13,16 @@
 namespace flapsim {
 
 // The file header's metadata: the run and, per wing (real wings, then their mirror images), its name,
-// whether it is an image, of which wing, and its panel counts.
+// whether it is an image, of which wing, its panel counts and, with a structure model, its structure.
 nlohmann::json aero_frames_metadata(const AeroSnapshot& first, const std::string& case_name, double dt, int steps);
 
 SnapshotFrame aero_frame(const AeroSnapshot& snapshot);
 
 // The inverse of aero_frame() given the file's metadata: geometry, circulation, Delta Cp and the wake of
-// every wing, each wing's force_i, moment_i and power, and the totals (force_i, moment_i, lift, drag,
-// side, CL, CD, CY, power). Throws InputError naming the array if one is missing or misshapen.
+// every wing, its placement, structure and node displacement (each left at its default when a file
+// written before them lacks it), each wing's force_i, moment_i and power, and the totals (force_i,
+// moment_i, lift, drag, side, CL, CD, CY, power). Throws InputError naming the array if one is missing
+// or misshapen.
 AeroSnapshot aero_snapshot(const SnapshotFrame& frame, const nlohmann::json& metadata);
 
 }  // namespace flapsim

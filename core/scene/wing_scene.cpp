@@ -19,7 +19,11 @@ constexpr Colour wireframe{0.25f, 0.25f, 0.25f, 1.0f};
 constexpr Colour body{0.55f, 0.45f, 0.35f, 1.0f};
 constexpr Colour annotation{0.15f, 0.15f, 0.15f, 1.0f};
 constexpr Colour freestream{0.00f, 0.45f, 0.70f, 1.0f};
+constexpr Colour vein{0.30f, 0.17f, 0.05f, 1.0f};
+constexpr Colour node{0.05f, 0.05f, 0.05f, 1.0f};
 constexpr float wireframe_px = 1.0f;
+constexpr float vein_px = 2.0f;
+constexpr float node_px = 4.0f;
 constexpr float wake_px = 1.5f;
 constexpr float arrow_px = 2.0f;
 constexpr float wake_quad_alpha = 0.35f;
@@ -113,6 +117,15 @@ void add_wing(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& op
   });
   if (options.wireframe)
     add_grid_edges(scene, g, style::wireframe_px, [](int, int, int, int) { return style::wireframe; });
+}
+
+void add_structure(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& options) {
+  const std::vector<Vec3> at = structure_nodes(wing);
+  if (at.empty()) return;
+  if (options.veins)
+    for (const auto& [a, b] : wing.structure->veins) scene.segments.push_back({at[a], at[b], style::vein, style::vein_px});
+  if (options.nodes)
+    for (const Vec3& p : at) scene.points.push_back({p, style::node, style::node_px, Marker::Disc});
 }
 
 void add_wake(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& options, const ColourMap& wake_map) {
@@ -218,10 +231,12 @@ Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspe
 
 namespace {
 
-std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingSceneScales& scales) {
+std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingSceneScales& scales, bool structure) {
   using K = LegendEntry::Kind;
   std::vector<LegendEntry> entries;
   if (options.field == WingField::None) entries.push_back({K::Fill, "wing", style::plain_wing, 0, Marker::Disc});
+  if (structure && options.veins) entries.push_back({K::Line, "veins", style::vein, style::vein_px, Marker::Disc});
+  if (structure && options.nodes) entries.push_back({K::Point, "structural nodes", style::node, style::node_px, Marker::Disc});
   const ColourMap wake = ColourMap::diverging(scales.wake);
   if (options.wake_lines || options.wake_quads) {
     entries.push_back({K::Line, format("wake circulation -%.3g m^2/s", scales.wake), wake(-scales.wake), style::wake_px,
@@ -277,6 +292,18 @@ std::vector<double> field_values(const WingSnapshot& wing, WingField field) {
   return {};
 }
 
+std::vector<Vec3> structure_nodes(const WingSnapshot& wing) {
+  if (!wing.structure) return {};
+  const std::vector<Vec3>& rest = wing.structure->nodes;
+  const std::vector<Vec3>& d = wing.node_displacement;
+  if (!d.empty() && d.size() != rest.size())
+    throw std::invalid_argument("structure_nodes: " + std::to_string(d.size()) + " displacements for " +
+                                std::to_string(rest.size()) + " nodes");
+  std::vector<Vec3> at(rest.size());
+  for (std::size_t n = 0; n < rest.size(); ++n) at[n] = wing.placement.to_inertial(d.empty() ? rest[n] : Vec3(rest[n] + d[n]));
+  return at;
+}
+
 std::string field_title(WingField field) {
   switch (field) {
     case WingField::DeltaCp: return "Delta Cp (lower - upper)";
@@ -325,6 +352,7 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   const ColourMap field_map = ColourMap::for_range(scales.field);
   const ColourMap wake_map = ColourMap::diverging(scales.wake);
   for (const WingSnapshot& w : snapshot.wings) add_wing(scene, w, options, field_map);
+  for (const WingSnapshot& w : snapshot.wings) add_structure(scene, w, options);
   for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
   if (options.body) add_body(scene, snapshot);
   Bounds framing = scales.framing;
@@ -337,7 +365,9 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   if (options.panel) {
     Panel panel = *options.panel;
     panel.rows.push_back({"time (step)", format("%.4f s", snapshot.time) + " (" + std::to_string(snapshot.step) + ")"});
-    const std::vector<LegendEntry> entries = legend(options, scales);
+    const bool structure = std::any_of(snapshot.wings.begin(), snapshot.wings.end(),
+                                       [](const WingSnapshot& w) { return w.structure != nullptr; });
+    const std::vector<LegendEntry> entries = legend(options, scales, structure);
     panel.legend.insert(panel.legend.end(), entries.begin(), entries.end());
     viewport.right = kViewShareBesidePanel;  // the panel takes the rest
     if (panel.plot) {

@@ -1,7 +1,8 @@
 // The flapping wings and their wake at one step, as the frames of `flapsim render` and the paper's Fig. 5
-// draw them: each wing's surface coloured by a field per panel, its panel wireframe, the shed wake lattice
-// as lines (and optionally translucent quads) coloured by wake circulation, axes, the freestream arrow,
-// a slim body at the wing root, a colour bar and a panel.
+// draw them: each wing's surface coloured by a field per panel, its panel wireframe, its veins and
+// structural nodes (with a structure model), the shed wake lattice as lines (and optionally translucent
+// quads) coloured by wake circulation, axes, the freestream arrow, a slim body at the wing root, a colour
+// bar and a panel.
 //
 // An animation keeps its colour ranges and its camera for every frame (WingSceneScales, from all of
 // them), so colours mean the same throughout and the view does not jump.
@@ -43,6 +44,8 @@ struct WingSceneOptions {
   bool wake_lines = true;
   bool wake_quads = false;  // translucent, one per wake ring
   bool wireframe = true;    // panel edges
+  bool veins = true;        // the structure's beam elements, on a wing that has a structure
+  bool nodes = true;        // the structure's nodes, likewise
   bool axes = true;
   bool freestream_arrow = true;
   bool body = true;
@@ -95,9 +98,15 @@ class WingSceneScaler {
 std::vector<double> field_values(const WingSnapshot& wing, WingField field);
 std::string field_title(WingField field);  // the colour bar's title, with the unit
 
+// A wing's structural nodes in {i}: each node at rest plus its displacement, placed as the lattice is
+// (WingSnapshot::placement); empty without a structure. Throws std::invalid_argument when the
+// displacement is neither empty nor one per node.
+std::vector<Vec3> structure_nodes(const WingSnapshot& wing);
+
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
-// (wake_rows+1) n_span + wake_rows (n_span+1) wake segments (each coloured by the mean circulation of the
-// one or two rings it bounds) and 2 wake_rows n_span wake triangles; then the body, axes and arrow.
+// with a structure one segment per vein and one point per node, (wake_rows+1) n_span + wake_rows (n_span+1)
+// wake segments (each coloured by the mean circulation of the one or two rings it bounds) and
+// 2 wake_rows n_span wake triangles; then the body, axes and arrow.
 Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales);
 
 }  // namespace flapsim::scene

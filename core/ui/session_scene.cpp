@@ -45,6 +45,7 @@ scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, c
   o.field = wing_field(state.draw.field);
   o.wake_lines = state.draw.wake;
   o.wireframe = state.draw.panel_edges;
+  o.veins = o.nodes = state.draw.veins;
   o.camera = camera_orbit(state.orbit);
   // No panel in the scene (the session's ImGui panels are drawn over it): only the image's aspect matters.
   o.height_px = 1000;

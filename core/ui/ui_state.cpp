@@ -62,6 +62,7 @@ const std::map<std::string, Setter>& setters() {
       {"field", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.field = parse_field(text(v, k), k); }},
       {"wake_visible", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.wake = boolean(v, k); }},
       {"panel_edges", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.panel_edges = boolean(v, k); }},
+      {"veins", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.veins = boolean(v, k); }},
       {"modes", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.modes = boolean(v, k); }},
       {"mode", [](UiState& s, const nlohmann::json& v, const std::string& k) {
          if (!v.is_number_integer() || v.get<int>() < 0) throw InputError(k, 0, "expected a mode index >= 0");
@@ -130,6 +131,7 @@ nlohmann::json settings_of(const UiState& s) {
           {"field", field_name(s.draw.field)},
           {"wake_visible", s.draw.wake},
           {"panel_edges", s.draw.panel_edges},
+          {"veins", s.draw.veins},
           {"modes", s.draw.modes},
           {"mode", s.draw.mode},
           {"mode_scale", s.draw.mode_scale}};

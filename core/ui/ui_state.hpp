@@ -36,6 +36,7 @@ struct DrawOptions {
   Field field = Field::DeltaCp;
   bool wake = true;
   bool panel_edges = true;
+  bool veins = true;        // the structure's veins and nodes, when the case has a structure
   bool modes = false;       // the mode-shape view instead of the run
   int mode = 0;             // 0-based, of the modes found
   double mode_scale = 0.1;  // largest displacement of the drawn mode as a fraction of the span
@@ -53,7 +54,7 @@ struct UiState {
 // Applies the keys of a JSON object to `state`: any CaseParameters field by its name ("frequency_hz",
 // "flap_amplitude_deg", ..., "wake": "none" | "prescribed" | "free", "wing": "forced" | "free"), "playing",
 // "time", "beats_per_second", "azimuth_deg", "elevation_deg", "zoom", "field", "wake_visible",
-// "panel_edges", "modes", "mode", "mode_scale". Throws InputError naming `where` and the key for an
+// "panel_edges", "veins", "modes", "mode", "mode_scale". Throws InputError naming `where` and the key for an
 // unknown key or a value of the wrong type or range; `state` is unchanged then.
 void apply_settings(UiState& state, const nlohmann::json& settings, const std::string& where);
 

@@ -2,6 +2,8 @@
 // (float32 geometry to float precision, float64 loads exactly).
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "core/output/aero_frames.hpp"
 #include "test_case_files.hpp"
 
@@ -88,6 +90,65 @@ TEST(AeroFrames, SnapshotRoundTripsThroughTheFile) {
   EXPECT_EQ(out.totals.lift, in.totals.lift);
   EXPECT_EQ(out.totals.CL, in.totals.CL);
   EXPECT_EQ(out.totals.power, in.totals.power);
+}
+
+// The right wing and its image with a two-node, one-vein structure, the right wing displaced and placed.
+AeroSnapshot with_structure() {
+  AeroSnapshot s = snapshot();
+  auto structure = std::make_shared<WingStructure>();
+  structure->nodes = {Vec3(0.001, 0, 0), Vec3(0.002, 0.05, 0)};
+  structure->veins = {{0, 1}};
+  for (WingSnapshot& w : s.wings) w.structure = structure;
+  s.wings[0].node_displacement = {Vec3::Zero(), Vec3(0.25, -0.5, 0.125)};  // exact in float32
+  s.wings[0].placement.T_ia = Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  s.wings[0].placement.origin = Vec3(0.1, 1.0 / 3, -0.2);
+  return s;
+}
+
+TEST(AeroFrames, StructureAndNodeDisplacementRoundTrip) {
+  const AeroSnapshot in = with_structure();
+  const nlohmann::json metadata = aero_frames_metadata(in, "tiny", 0.015625, 12);
+  const SnapshotFrame f = aero_frame(in);
+  EXPECT_EQ(f.find("wing0.node_displacement")->dims, (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(f.find("wing0.placement")->dims, (std::vector<std::uint32_t>{4, 3}));
+  EXPECT_FALSE(f.find("wing1.node_displacement"));  // the image at rest: no array
+  const AeroSnapshot out = aero_snapshot(f, metadata);
+  const WingSnapshot &a = in.wings[0], &b = out.wings[0];
+  ASSERT_TRUE(b.structure);
+  EXPECT_EQ(b.structure->nodes, a.structure->nodes);
+  EXPECT_EQ(b.structure->veins, a.structure->veins);
+  EXPECT_EQ(b.node_displacement, a.node_displacement);
+  EXPECT_EQ(b.placement.T_ia, a.placement.T_ia);  // float64: every bit
+  EXPECT_EQ(b.placement.origin, a.placement.origin);
+  ASSERT_TRUE(out.wings[1].structure);
+  EXPECT_TRUE(out.wings[1].node_displacement.empty());
+}
+
+// A file from before the structure and placement arrays still reads: no structure, identity placement.
+TEST(AeroFrames, FilesWithoutStructureStillRead) {
+  const AeroSnapshot in = snapshot();
+  SnapshotFrame f = aero_frame(in);
+  std::erase_if(f.arrays, [](const SnapshotArray& a) { return a.name.ends_with(".placement"); });
+  const AeroSnapshot out = aero_snapshot(f, aero_frames_metadata(in, "tiny", 0.1, 1));
+  for (const WingSnapshot& w : out.wings) {
+    EXPECT_FALSE(w.structure);
+    EXPECT_TRUE(w.node_displacement.empty());
+    EXPECT_EQ(w.placement.T_ia, Mat3::Identity());
+  }
+  // With a structure in the metadata the placement is needed to draw it: its absence is named.
+  const AeroSnapshot s = with_structure();
+  SnapshotFrame g = aero_frame(s);
+  std::erase_if(g.arrays, [](const SnapshotArray& a) { return a.name == "wing1.placement"; });
+  EXPECT_EQ(testing::input_error([&] { aero_snapshot(g, aero_frames_metadata(s, "tiny", 0.1, 1)); }),
+            "snapshot step 4: missing array 'wing1.placement'");
+}
+
+TEST(AeroFrames, AVeinOutsideTheNodesIsNamed) {
+  const AeroSnapshot s = with_structure();
+  nlohmann::json metadata = aero_frames_metadata(s, "tiny", 0.1, 1);
+  metadata["wings"][0]["structure"]["veins"][0][1] = 2;
+  EXPECT_EQ(testing::input_error([&] { aero_snapshot(aero_frame(s), metadata); }),
+            "snapshot metadata, wing 0: a vein names node 2 of 2");
 }
 
 TEST(AeroFrames, MissingArrayIsNamed) {

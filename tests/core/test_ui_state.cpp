@@ -96,7 +96,7 @@ TEST(UiSettings, ApplyNamedKeys) {
   ui::UiState s;
   s.parameters = ui::parameters_of(flap_case());
   ui::apply_settings(s, {{"frequency_hz", 12.5}, {"wake", "prescribed"}, {"playing", true}, {"zoom", 100.0},
-                         {"field", "circulation"}, {"elevation_deg", -120.0}},
+                         {"field", "circulation"}, {"elevation_deg", -120.0}, {"veins", false}},
                      "demo.json: actions[0]");
   EXPECT_EQ(s.parameters.frequency_hz, 12.5);
   EXPECT_EQ(s.parameters.wake, WakeModel::prescribed);
@@ -104,6 +104,7 @@ TEST(UiSettings, ApplyNamedKeys) {
   EXPECT_EQ(s.orbit.zoom, ui::kMaxZoom);
   EXPECT_EQ(s.orbit.elevation_deg, ui::kMinElevationDeg);
   EXPECT_EQ(s.draw.field, ui::Field::Circulation);
+  EXPECT_FALSE(s.draw.veins);
   // settings_of gives back what apply_settings reads.
   ui::UiState copy;
   ui::apply_settings(copy, ui::settings_of(s), "copy");
@@ -286,6 +287,22 @@ TEST(SessionScene, DrawsTheWingAndWakeAsTheStateSays) {
   EXPECT_EQ(no_wake.segments.size() - bare.segments.size(), 2u * 4 + 3u * 3);  // n_c (n_s + 1) + n_s (n_c + 1)
   EXPECT_EQ(bare.colour_bar->title, scene::field_title(scene::WingField::Circulation));
   EXPECT_EQ(bare.triangle_count(), all.triangle_count());
+}
+
+TEST(SessionScene, VeinsToggleTheStructure) {
+  AeroSnapshot snap = flat_snapshot();
+  auto structure = std::make_shared<WingStructure>();
+  structure->nodes = {Vec3(0.005, 0, 0), Vec3(0.01, 0.06, 0)};
+  structure->veins = {{0, 1}};
+  snap.wings[0].structure = structure;
+  ui::UiState state;
+  const scene::Scene shown = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  ui::apply_settings(state, {{"veins", false}}, "test");
+  EXPECT_FALSE(state.draw.veins);
+  const scene::Scene hidden = ui::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  EXPECT_EQ(shown.segments.size() - hidden.segments.size(), 1u);  // the vein
+  EXPECT_EQ(shown.points.size(), 2u);                              // the nodes
+  EXPECT_TRUE(hidden.points.empty());
 }
 
 TEST(SessionScene, TheCameraFramesTheWingsOverABeat) {

@@ -125,6 +125,27 @@ TEST(WingBeat, FreeMothRunConvergesAndReportsTheBeat) {
   EXPECT_GT(largest, 1e-5);
   EXPECT_LT(largest, 5e-3);
   EXPECT_EQ(last.wings.back().deflection, last.wings.front().deflection);  // the mirror image
+
+  // The structural nodes' translation (u, v, w) in {a}: none at the clamped root, only w on the paper's
+  // freedoms, its largest |w| the tip_deflection of the step's wing_beat.csv row.
+  const WingSnapshot& right = last.wings.front();
+  ASSERT_TRUE(right.structure);
+  ASSERT_EQ(right.node_displacement.size(), right.structure->nodes.size());
+  EXPECT_EQ(right.node_displacement[0], Vec3::Zero());  // nodes 1 and 2 of assets/moth/nodes.csv: the root
+  EXPECT_EQ(right.node_displacement[1], Vec3::Zero());
+  double largest_w = 0;
+  for (const Vec3& d : right.node_displacement) {
+    EXPECT_EQ(d.head<2>(), Vec2::Zero());
+    largest_w = std::max(largest_w, std::abs(d.z()));
+  }
+  std::ifstream beat_csv(dir.path() / "out" / "wing_beat.csv");
+  std::string line, last_row;
+  while (std::getline(beat_csv, line)) last_row = line;
+  std::stringstream cells(last_row);
+  std::string cell;
+  for (int column = 0; column <= 11; ++column) std::getline(cells, cell, ',');  // tip_deflection
+  EXPECT_NEAR(largest_w, std::stod(cell), 1e-6 * std::stod(cell));              // float32 in the snapshot
+  EXPECT_EQ(last.wings.back().node_displacement, right.node_displacement);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "core/common/errors.hpp"
 #include "core/scene/wing_scene.hpp"
@@ -233,4 +234,102 @@ TEST(WingScene, PanelGetsTimeAndStepAndLeavesRoomBesideTheView) {
   EXPECT_DOUBLE_EQ(with_plot.plot_area->right, with_plot.camera.viewport.right);
   EXPECT_DOUBLE_EQ(with_plot.plot_area->bottom, 1.0);
   EXPECT_DOUBLE_EQ(wing_scene(s, WingSceneOptions{}, scales_for(s, WingField::DeltaCp)).camera.viewport.right, 1.0);
+}
+
+namespace {
+
+// Three nodes at rest on the flat wing and two veins, 0-1 and 1-2.
+std::shared_ptr<const WingStructure> three_nodes() {
+  auto s = std::make_shared<WingStructure>();
+  s->nodes = {Vec3(0.005, 0.0, 0.0), Vec3(0.005, 0.03, 0.0), Vec3(0.015, 0.06, 0.0)};
+  s->veins = {{0, 1}, {1, 2}};
+  return s;
+}
+
+// The two-wing snapshot flapped up 30 deg about x and lifted 1 cm (the image: mirrored), each wing with
+// the three-node structure.
+AeroSnapshot flapped_with_structure() {
+  AeroSnapshot s = two_wing_snapshot();
+  const Mat3 R = Eigen::AngleAxisd(30.0 * M_PI / 180.0, Vec3::UnitX()).toRotationMatrix();
+  const Mat3 M = Vec3(1, -1, 1).asDiagonal();
+  s.wings[0].placement = {R, Vec3(0, 0, 0.01)};
+  s.wings[1].placement = {M * R, M * Vec3(0, 0, 0.01)};
+  for (WingSnapshot& w : s.wings) w.structure = three_nodes();
+  return s;
+}
+
+}  // namespace
+
+TEST(WingScene, EveryVeinIsASegmentAndEveryNodeAPoint) {
+  const AeroSnapshot s = flapped_with_structure();
+  const WingSceneScales scales = scales_for(s, WingField::DeltaCp);
+  WingSceneOptions none = bare(WingField::DeltaCp);
+  none.veins = none.nodes = false;
+  const Scene without = wing_scene(s, none, scales), with = wing_scene(s, bare(WingField::DeltaCp), scales);
+  EXPECT_EQ(with.segments.size(), without.segments.size() + 2 * 2);  // two veins on each of two wings
+  EXPECT_EQ(with.points.size(), std::size_t(2 * 3));                  // three nodes on each
+  EXPECT_TRUE(without.points.empty());
+  WingSceneOptions veins_only = bare(WingField::DeltaCp);
+  veins_only.nodes = false;
+  const Scene v = wing_scene(s, veins_only, scales);
+  EXPECT_EQ(v.segments.size(), with.segments.size());
+  EXPECT_TRUE(v.points.empty());
+  // A snapshot without a structure (no model, or a file from before) draws neither, with the options on.
+  const Scene plain = wing_scene(two_wing_snapshot(), bare(WingField::DeltaCp), scales);
+  EXPECT_EQ(plain.segments.size(), without.segments.size());
+  EXPECT_TRUE(plain.points.empty());
+}
+
+// A rigid wing's nodes sit at rest in {a}, carried to {i} by the wing's placement: r_i = o + R r_a.
+TEST(WingScene, RigidWingsNodesMoveWithTheRoot) {
+  const AeroSnapshot s = flapped_with_structure();
+  const Scene scene = wing_scene(s, bare(WingField::DeltaCp), scales_for(s, WingField::DeltaCp));
+  const double c = std::cos(30.0 * M_PI / 180.0), sn = std::sin(30.0 * M_PI / 180.0);
+  // Node 1 at (0.005, 0.03, 0): rotated about x by 30 deg (tip up), lifted 0.01.
+  const Vec3 right(0.005, 0.03 * c, 0.01 + 0.03 * sn);
+  EXPECT_LT((scene.points[1].position - right).norm(), 1e-15);
+  EXPECT_LT((scene.points[4].position - Vec3(right.x(), -right.y(), right.z())).norm(), 1e-15);  // the image
+  // The veins follow both wings' wireframes; the first runs from node 0 (on the root line, only lifted)
+  // to node 1.
+  const std::size_t first_vein = std::size_t(2 * (kChord * (kSpan + 1) + kSpan * (kChord + 1)));
+  EXPECT_LT((scene.segments[first_vein].from - Vec3(0.005, 0, 0.01)).norm(), 1e-15);
+  EXPECT_LT((scene.segments[first_vein].to - right).norm(), 1e-15);
+}
+
+// A free wing's node displacement, given in {a}, moves the drawn node by exactly that displacement
+// turned into {i}: R d, on top of where the rigid wing has it.
+TEST(WingScene, FreeWingsNodesMoveByTheirDisplacementAfterTheRootTransform) {
+  AeroSnapshot rigid = flapped_with_structure(), bent = flapped_with_structure();
+  const Vec3 d(0.0005, -0.001, 0.004);
+  for (WingSnapshot& w : bent.wings) w.node_displacement = {Vec3::Zero(), Vec3::Zero(), d};
+  const WingSceneScales scales = scales_for(rigid, WingField::DeltaCp);
+  const Scene a = wing_scene(rigid, bare(WingField::DeltaCp), scales), b = wing_scene(bent, bare(WingField::DeltaCp), scales);
+  ASSERT_EQ(b.points.size(), 6u);
+  const Mat3& R = rigid.wings[0].placement.T_ia;
+  EXPECT_LT((b.points[2].position - a.points[2].position - R * d).norm(), 1e-15);
+  EXPECT_EQ(b.points[0].position, a.points[0].position);  // a node without displacement stays
+  // The image moves by the mirrored displacement: its placement has the reflection.
+  EXPECT_LT((b.points[5].position - a.points[5].position - Vec3(1, -1, 1).asDiagonal() * (R * d)).norm(), 1e-15);
+  EXPECT_EQ(structure_nodes(bent.wings[0])[2], b.points[2].position);
+
+  bent.wings[0].node_displacement.pop_back();
+  EXPECT_THROW(structure_nodes(bent.wings[0]), std::invalid_argument);
+  EXPECT_TRUE(structure_nodes(two_wing_snapshot().wings[0]).empty());
+}
+
+TEST(WingScene, LegendNamesVeinsAndNodesWhenDrawn) {
+  const auto names = [](const Scene& scene) {
+    std::vector<std::string> n;
+    for (const LegendEntry& e : scene.panel->legend) n.push_back(e.text);
+    return n;
+  };
+  WingSceneOptions o;
+  o.panel = Panel{"moth", {}, {}, {}};
+  const AeroSnapshot s = flapped_with_structure();
+  const std::vector<std::string> with = names(wing_scene(s, o, scales_for(s, WingField::DeltaCp)));
+  EXPECT_NE(std::find(with.begin(), with.end(), "veins"), with.end());
+  EXPECT_NE(std::find(with.begin(), with.end(), "structural nodes"), with.end());
+  const std::vector<std::string> without = names(wing_scene(two_wing_snapshot(), o, scales_for(s, WingField::DeltaCp)));
+  EXPECT_EQ(std::find(without.begin(), without.end(), "veins"), without.end());
+  EXPECT_EQ(without.size() + 2, with.size());
 }

@@ -1,13 +1,13 @@
 // Image regression tests of the wing-and-wake frames at 320 x 180 (UI scale 1): the wake figure (Fig. 5)
-// and a mid-run frame of `flapsim render` with its panel and force history, both from the shipped forced
+// and a mid-run frame of `flapsim render` with its veins, panel and force history, both from the shipped forced
 // moth case on a coarse lattice and time step so they run in seconds.
 #include <gtest/gtest.h>
 
-#include "core/aero/aero_solver.hpp"
-#include "core/case/case_model.hpp"
+#include <filesystem>
+#include <random>
+
 #include "core/case/case_run.hpp"
 #include "core/io/staged_output.hpp"
-#include "core/output/force_row.hpp"
 #include "core/scene/case_panel.hpp"
 #include "core/scene/wake_figure.hpp"
 #include "core/scene/wing_scene.hpp"
@@ -49,23 +49,27 @@ TEST_F(WingFrames, WakeFigureAfterOneBeat) {
   EXPECT_TRUE(matches_capture(renderer().render(s), "wake_figure_moth", renderer().context().description()));
 }
 
-// Step 12 of 17 (three quarters of the beat), Delta Cp on the wings, the iso camera, the panel with the
-// case's rows and the force history up to the end of the beat with the cursor at step 12.
+// Step 12 of 17 (three quarters of the beat) of the case run as `flapsim render` runs it, Delta Cp on the
+// wings with their veins and structural nodes, the iso camera, the panel with the case's rows and the
+// force history up to the end of the beat with the cursor at step 12.
 TEST_F(WingFrames, MidRunFrameWithPanels) {
-  const CaseSpec spec = coarse_moth();
-  const int steps = 17, shown = 12;
-  AeroSolver solver(aero_config(spec, build_case_model(spec)));
-  std::vector<AeroSnapshot> frames(steps);
-  std::vector<ForceRow> rows;
-  for (int k = 0; k < steps; ++k) {
-    solver.solve();
-    solver.commit(&frames[k]);
-    rows.push_back({frames[k].step, frames[k].time, frames[k].totals});
-  }
+  CaseSpec spec = coarse_moth();
+  const int shown = 12;
+  spec.time.steps = 17;
+  CaseRun run(spec);
+  std::vector<AeroSnapshot> frames;
+  CaseRunOptions run_options;
+  run_options.snapshots = false;
+  run_options.on_snapshot = [&frames](const AeroSnapshot& s) { frames.push_back(s); };
+  std::random_device rd;  // the run's files are staged and never committed: nothing stays
+  StagedOutput out(std::filesystem::temp_directory_path() / ("flapsim-wing-frame-" + std::to_string(rd())));
+  const RunSummary summary = run.run(out, run_options);
+  ASSERT_EQ(frames.size(), 17u);
+  ASSERT_TRUE(frames[shown].wings.front().structure);
   scene::WingSceneOptions options;
   options.width_px = kWidth, options.height_px = kHeight;
-  options.freestream = solver.config().freestream.velocity();
-  options.panel = scene::Panel{spec.name, scene::case_panel_rows(spec), {}, scene::force_history_plot(rows)};
+  options.freestream = run.solver().config().freestream.velocity();
+  options.panel = scene::Panel{spec.name, scene::case_panel_rows(spec), {}, scene::force_history_plot(summary.rows)};
   options.panel->plot->cursor_x = frames[shown].time;
   scene::WingSceneScaler scaler(options.field);
   for (const AeroSnapshot& f : frames) scaler.add(f);
