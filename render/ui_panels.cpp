@@ -125,8 +125,7 @@ void draw_section(Layout& layout, ui::DrawOptions& d, const SessionStatus& s) {
   checkbox(layout, "show wake", &d.wake);
   ImGui::SameLine();
   checkbox(layout, "panel edges", &d.panel_edges);
-  ImGui::SameLine();
-  checkbox(layout, "veins", &d.veins);
+  checkbox(layout, "veins and nodes", &d.veins);
   if (s.modes.empty()) ImGui::BeginDisabled();
   checkbox(layout, "mode shapes", &d.modes);
   if (!s.modes.empty()) {

@@ -11,18 +11,12 @@
 #include "core/io/staged_output.hpp"
 #include "core/scene/wing_scene.hpp"
 #include "tests/core/test_case_files.hpp"
+#include "tests/support/coarse_moth_case.hpp"
 
 namespace flapsim {
 namespace {
 
-// The shipped forced moth (root angles and twist) on 4 x 6 panels, 16 steps a beat.
-CaseSpec coarse_forced_moth() {
-  CaseSpec spec = load_case(asset_path("cases/manduca_forced.toml"));
-  spec.lattice.n_chord = 4;
-  spec.lattice.n_span = 6;
-  spec.time.dt = spec.motion.period() / 16;
-  return spec;
-}
+using test_support::coarse_forced_moth;
 
 // assets/moth: Table 1 of Smith (1996) less the three dropped nodes (nodes.csv), and its veins.
 TEST(StructureSnapshot, MothStructureHasItsNodesAndVeins) {

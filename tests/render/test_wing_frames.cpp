@@ -13,6 +13,7 @@
 #include "core/scene/wing_scene.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "tests/render/capture_check.hpp"
+#include "tests/support/coarse_moth_case.hpp"
 
 using namespace flapsim;
 using namespace flapsim::test_support;
@@ -20,15 +21,6 @@ using namespace flapsim::test_support;
 namespace {
 
 constexpr int kWidth = 320, kHeight = 180;
-
-// The forced moth with 4 x 6 panels per wing and 16 steps a beat.
-CaseSpec coarse_moth() {
-  CaseSpec spec = load_case(asset_path("cases/manduca_forced.toml"));
-  spec.lattice.n_chord = 4;
-  spec.lattice.n_span = 6;
-  spec.time.dt = spec.motion.period() / 16;
-  return spec;
-}
 
 class WingFrames : public ::testing::Test {
  protected:
@@ -45,7 +37,7 @@ class WingFrames : public ::testing::Test {
 }  // namespace
 
 TEST_F(WingFrames, WakeFigureAfterOneBeat) {
-  const scene::Scene s = scene::wake_figure_scene(coarse_moth(), kWidth, kHeight);
+  const scene::Scene s = scene::wake_figure_scene(coarse_forced_moth(), kWidth, kHeight);
   EXPECT_TRUE(matches_capture(renderer().render(s), "wake_figure_moth", renderer().context().description()));
 }
 
@@ -53,7 +45,7 @@ TEST_F(WingFrames, WakeFigureAfterOneBeat) {
 // wings with their veins and structural nodes, the iso camera, the panel with the case's rows and the
 // force history up to the end of the beat with the cursor at step 12.
 TEST_F(WingFrames, MidRunFrameWithPanels) {
-  CaseSpec spec = coarse_moth();
+  CaseSpec spec = coarse_forced_moth();
   const int shown = 12;
   spec.time.steps = 17;
   CaseRun run(spec);
