@@ -5,16 +5,6 @@
 #include "core/scene/wing_scene.hpp"
 
 namespace flapsim::app {
-namespace {
-
-std::string listed(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-}  // namespace
-
 void register_render_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "render",
@@ -28,12 +18,13 @@ void register_render_command(CLI::App& app, Action& action) {
   cmd->add_option("--slowdown", r.slowdown,
                   "Simulation seconds are stretched this much on screen (default: one wing beat in 1.5 s)");
   cmd->add_option("--size", r.size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--field", r.field, "Colour of the wing: " + listed(scene::wing_field_names()))->capture_default_str();
-  cmd->add_option("--camera", r.camera, "Camera preset: " + listed(scene::camera_preset_names()))->capture_default_str();
+  cmd->add_option("--field", r.field,
+                  "Colour of the wing: " + scene::name_list(scene::wing_field_names()) + " (default: the case's [render] field, else delta_cp)");
+  cmd->add_option("--camera", r.camera,
+                  "Camera preset: " + scene::name_list(scene::camera_preset_names()) + " (default: the case's [render] camera, else iso)");
   cmd->add_option("--azimuth-deg", r.azimuth_deg, "Camera azimuth, deg: 0 from ahead, 90 from the right wing");
   cmd->add_option("--elevation-deg", r.elevation_deg, "Camera elevation, deg: positive from above");
-  cmd->add_option("--distance", r.distance, "Camera distance, times the one that frames the wings and wake")
-      ->capture_default_str();
+  cmd->add_option("--distance", r.distance, "Camera distance, times the one that frames the wings and wake (default 1)");
   cmd->add_flag("!--no-panels", r.panels, "No panel (case, time, step, force history)");
   cmd->add_flag("!--no-wake", r.wake, "Do not draw the wake");
   cmd->add_option("--gl", r.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();

@@ -16,9 +16,12 @@
 #include <pthread.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 
 #include "core/case/case_spec.hpp"
 #include "render/image_codec.hpp"
+#include "render/video_sink.hpp"
 #include "render/view_session.hpp"
 
 #include <httplib.h>  // after Eigen: it brings <resolv.h>, whose _res macro breaks Eigen's headers
@@ -35,6 +38,7 @@ struct ViewRequest {
   std::string gl = "auto";
   std::filesystem::path output_dir = "flapsim-view";
   std::filesystem::path script;
+  bool video = false;     // with --script: also OUTPUT/<script name>.mp4
   int bench_latency = 0;  // events to time; 0: serve
 };
 
@@ -77,6 +81,8 @@ class StopSignals {
   std::atomic<bool> released_ = false;
   std::thread watcher_;
 };
+
+std::string video_name(const std::filesystem::path& script) { return script.stem().string() + ".mp4"; }
 
 std::filesystem::path scratch_dir() {
   return std::filesystem::temp_directory_path() / ("flapsim-view-" + random_token().substr(0, 12));
@@ -213,9 +219,26 @@ int serve(const ViewRequest& r, std::function<void(int port, const std::string& 
   return kExitOk;
 }
 
+// The demo's frames: the PNG sequence and, with --video, the MP4 at the script's fps.
+std::vector<std::unique_ptr<render::FrameSink>> demo_sinks(const StagedOutput& out, const ViewRequest& r,
+                                                           const DemoScript& script, const render::ViewOptions& options) {
+  std::vector<std::unique_ptr<render::FrameSink>> sinks;
+  sinks.push_back(std::make_unique<render::PngSequenceSink>(out.file("frames")));
+  if (r.video)
+    sinks.push_back(std::make_unique<render::VideoSink>(out.file(video_name(r.script)), options.width, options.height,
+                                                        static_cast<int>(script.fps)));
+  return sinks;
+}
+
 int replay(const ViewRequest& r) {
   const DemoScript script = load_demo_script(r.script);
   const render::ViewOptions options = view_options(r);
+  if (r.video) {
+    if (script.fps != std::round(script.fps) || script.fps > 240)
+      throw InputError(r.script.string(), 0, "fps: a video needs a whole number of frames per second in 1 .. 240");
+    if (options.width % 2 != 0 || options.height % 2 != 0)
+      throw InputError("--size: a video needs an even width and height (4:2:0 chroma), got " + r.size);
+  }
   StagedOutput out(r.output_dir);
   StopSignals signals;
   std::atomic<bool> stopping = false;
@@ -224,10 +247,10 @@ int replay(const ViewRequest& r) {
   {
     render::ViewSession session(load_view_case(r, script.case_file), options);
     std::fprintf(stderr, "flapsim: OpenGL %s\n", session.gl_description().c_str());
-    render::PngSequenceSink frames(out.file("frames"));
     std::size_t next = 0;
     const int n = script.frame_count();
     try {
+      auto sinks = demo_sinks(out, r, script, options);
       for (int k = 0; k < n && !stopping; ++k) {
         const double t = k / script.fps;
         for (; next < script.actions.size() && script.actions[next].at_s <= t + 1e-9; ++next) {
@@ -236,11 +259,14 @@ int replay(const ViewRequest& r) {
           if (a.caption) session.set_caption(*a.caption);
         }
         session.settle();
-        frames.add(session.frame({}, k == 0 ? 0.0 : 1.0 / script.fps), session.state().playback.time);
+        const render::Image frame = session.frame({}, k == 0 ? 0.0 : 1.0 / script.fps);
+        for (auto& sink : sinks) sink->add(frame, t);
         std::printf("\rframe %d/%d", k + 1, n);
         std::fflush(stdout);
       }
       std::printf("\n");
+      if (!stopping)
+        for (auto& sink : sinks) sink->finish();
     } catch (...) {
       failure = std::current_exception();
     }
@@ -255,6 +281,7 @@ int replay(const ViewRequest& r) {
   }
   out.commit();
   std::printf("%s\n", (r.output_dir / "frames").string().c_str());
+  if (r.video) std::printf("%s\n", (r.output_dir / video_name(r.script)).string().c_str());
   return kExitOk;
 }
 
@@ -296,12 +323,16 @@ int bench_latency(const ViewRequest& r) {
 }
 
 int run_view(const ViewRequest& r) {
+  if (r.video && r.script.empty()) throw InputError("--video: only with --script (the session saves videos from its panel)");
   try {
     if (!r.script.empty()) return replay(r);
     if (r.bench_latency > 0) return bench_latency(r);
     return serve(r);
   } catch (const render::GlUnavailable& e) {
     std::fprintf(stderr, "flapsim: %s\n", e.what());
+    return kExitUnavailable;
+  } catch (const render::VideoUnavailable& e) {
+    std::fprintf(stderr, "flapsim: unavailable: %s\n", e.what());
     return kExitUnavailable;
   }
 }
@@ -327,6 +358,7 @@ void register_view_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", request.output_dir, "Where saved frames, sequences and a script's frames go")
       ->capture_default_str();
   cmd->add_option("--script", request.script, "Replay this demo script (JSON) headless into OUTPUT/frames/");
+  cmd->add_flag("--video", request.video, "With --script: also OUTPUT/<script name>.mp4 (H.264 at the script's fps)");
   cmd->add_option("--bench-latency", request.bench_latency, "Time N input events to their updated frames, print medians");
   cmd->callback([&action] { action = [] { return run_view(request); }; });
 }

@@ -38,18 +38,21 @@ void require_positive(double value, const std::string& option) {
     throw InputError(option + ": expected a positive number, got " + format_number(value));
 }
 
-RenderSettings check_options(const RenderRequest& r) {
+// The command line's field and camera over the case's [render] section (core/case/case_spec.hpp).
+RenderSettings check_options(const RenderRequest& r, const RenderSpec& from_case) {
   RenderSettings s;
   const Dimensions size = parse_dimensions(r.size, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
   render::check_image_size(size.first, size.second, "--size");
   s.width = size.first, s.height = size.second;
   s.backend = render::parse_gl_backend(r.gl, "--gl");
-  s.scene.field = scene::parse_wing_field(r.field, "--field");
-  s.scene.camera = scene::camera_preset(r.camera, "--camera");
+  s.scene.field = r.field ? scene::parse_wing_field(*r.field, "--field") : from_case.field.value_or(s.scene.field);
+  s.scene.camera = r.camera ? scene::camera_preset(*r.camera, "--camera") : from_case.camera.value_or(s.scene.camera);
   if (r.azimuth_deg) s.scene.camera.azimuth = *r.azimuth_deg * kRad;
   if (r.elevation_deg) s.scene.camera.elevation = *r.elevation_deg * kRad;
-  require_positive(r.distance, "--distance");
-  s.scene.camera.distance = r.distance;
+  if (r.distance) {
+    require_positive(*r.distance, "--distance");
+    s.scene.camera.distance = *r.distance;
+  }
   s.scene.width_px = s.width, s.scene.height_px = s.height;
   s.scene.wake_lines = r.wake;
   require_positive(r.fps, "--fps");
@@ -120,9 +123,9 @@ int draw_frames(const SnapshotReader& reader, const std::vector<scene::FrameTime
 }  // namespace
 
 int render_case(const RenderRequest& request) {
-  RenderSettings settings = check_options(request);
   CaseRun case_run(load_with_length(request));  // the case validated here, before any output exists
   const CaseSpec& spec = case_run.spec();
+  RenderSettings settings = check_options(request, spec.render);
   const double slowdown = request.slowdown.value_or(
       scene::default_slowdown(spec.motion.periodic() ? std::optional(spec.motion.period()) : std::nullopt));
   const std::vector<scene::FrameTime> schedule = scene::frame_schedule(spec.time.dt, spec.time.steps, request.fps, slowdown);

@@ -14,10 +14,11 @@ struct RenderRequest {
   double fps = 30;
   std::optional<double> slowdown;    // default: one period lasts 1.5 s of video (scene::default_slowdown)
   std::string size = "1280x720";     // WIDTHxHEIGHT, pixels
-  std::string field = "delta_cp";    // scene::wing_field_names()
-  std::string camera = "iso";        // scene::camera_preset_names()
-  std::optional<double> azimuth_deg, elevation_deg;  // override the preset's
-  double distance = 1;               // times the distance that frames the wings and the wake's bulk
+  // Unset: the case's [render] section, else delta_cp and the "iso" preset at distance 1.
+  std::optional<std::string> field;   // scene::wing_field_names()
+  std::optional<std::string> camera;  // scene::camera_preset_names()
+  std::optional<double> azimuth_deg, elevation_deg;  // over the preset's
+  std::optional<double> distance;     // times the distance that frames the wings and the wake's bulk
   bool panels = true;                // the ImGui panel (case, time, step, force history)
   bool wake = true;                  // the wake lattice
   std::string gl = "auto";           // osmesa, egl or auto
@@ -27,7 +28,7 @@ struct RenderRequest {
   bool quiet = false;
 };
 
-// Checks every option, the case and DIR before any work (InputError naming the option), then runs and
+// Checks the case, every option and DIR before any work (InputError naming the option), then runs and
 // draws. Returns the exit status: kExitUnavailable when no GL context can be made (nothing written),
 // kExitNumericalError when the run stops early (the steps before it are kept and drawn). Ctrl-C stops
 // between steps and frames (Interrupted, nothing written: no DIR, no partial video).

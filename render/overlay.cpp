@@ -186,15 +186,27 @@ void Overlay::panel_window(const scene::Panel& panel, const scene::ColourBar* ba
   float name_width = 0;
   for (const auto& row : panel.rows) name_width = std::max(name_width, ImGui::CalcTextSize(row.first.c_str()).x);
   fit_.row_heights.clear();
+  // A value column narrower than this share of the panel would wrap word by word: each value then goes
+  // under its name instead.
+  constexpr float kMinValueShare = 0.4f;
+  const float name_column = name_width + 2.0f * style.ItemSpacing.x;
+  const float content_width = ImGui::GetContentRegionAvail().x;
+  const bool stacked = content_width - name_column < kMinValueShare * content_width;
   const std::size_t shown = std::min(fit_.rows_shown, panel.rows.size());
   for (std::size_t k = 0; k < shown; ++k) {
     const float top = ImGui::GetCursorPosY();
     ImGui::TextUnformatted(panel.rows[k].first.c_str());
-    ImGui::SameLine(style.WindowPadding.x + name_width + 2.0f * style.ItemSpacing.x);
-    // A value that fits if it may reach into the window's padding is left whole; a longer one wraps.
     const char* value = panel.rows[k].second.c_str();
-    if (ImGui::CalcTextSize(value).x <= ImGui::GetContentRegionAvail().x + style.WindowPadding.x) ImGui::TextUnformatted(value);
-    else ImGui::TextWrapped("%s", value);
+    if (stacked) {
+      ImGui::Indent();
+      ImGui::TextWrapped("%s", value);
+      ImGui::Unindent();
+    } else {
+      ImGui::SameLine(style.WindowPadding.x + name_column);
+      // A value that fits if it may reach into the window's padding is left whole; a longer one wraps.
+      if (ImGui::CalcTextSize(value).x <= ImGui::GetContentRegionAvail().x + style.WindowPadding.x) ImGui::TextUnformatted(value);
+      else ImGui::TextWrapped("%s", value);
+    }
     fit_.row_heights.push_back(ImGui::GetCursorPosY() - top);
   }
   if (!panel.legend.empty() && fit_.legend_shown) {

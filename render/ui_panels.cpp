@@ -118,9 +118,9 @@ void time_section(Layout& layout, ui::Playback& p, const SessionStatus& s) {
 }
 
 void draw_section(Layout& layout, ui::DrawOptions& d, const SessionStatus& s) {
-  static const char* field_names[] = {"delta Cp", "circulation", "deflection"};
+  static const char* field_names[] = {"delta Cp", "circulation", "deflection", "none"};  // scene::WingField
   int field = static_cast<int>(d.field);
-  if (ImGui::Combo("field", &field, field_names, 3)) d.field = static_cast<ui::Field>(field);
+  if (ImGui::Combo("field", &field, field_names, 4)) d.field = static_cast<scene::WingField>(field);
   note(layout, "field");
   checkbox(layout, "show wake", &d.wake);
   ImGui::SameLine();

@@ -33,6 +33,8 @@ ViewSession::ViewSession(CaseSpec base, const ViewOptions& options)
   base_parameters_ = ui::parameters_of(base_);
   available_ = ui::availability_of(base_);
   state_.parameters = base_parameters_;
+  if (base_.render.field) state_.draw.field = *base_.render.field;
+  if (base_.render.camera) state_.orbit = ui::session_orbit(*base_.render.camera);
   reach_ = ui::wing_reach(spec_);
   runs_.start(spec_);
   start_mode_search();
@@ -185,7 +187,7 @@ scene::Scene ViewSession::current_scene() {
 scene::WingSceneScales ViewSession::run_scales(const AeroSnapshot& shown) {
   const int generation = runs_.progress().generation;
   if (!scaler_ || scaler_generation_ != generation || scaled_field_ != state_.draw.field) {
-    scaler_ = std::make_unique<scene::WingSceneScaler>(ui::wing_field(state_.draw.field));
+    scaler_ = std::make_unique<scene::WingSceneScaler>(state_.draw.field);
     scaler_generation_ = generation;
     scaled_field_ = state_.draw.field;
     scaled_snapshots_ = 0;

@@ -90,7 +90,7 @@ class ViewSession {
   std::unique_ptr<scene::WingSceneScaler> scaler_;  // colour ranges of the current run so far
   int scaler_generation_ = 0;
   std::size_t scaled_snapshots_ = 0;
-  ui::Field scaled_field_ = ui::Field::DeltaCp;
+  scene::WingField scaled_field_ = scene::WingField::DeltaCp;
   std::shared_future<std::shared_ptr<const ui::ModeSet>> modes_;
   double mode_phase_ = 0;  // cycles of the shown oscillation
   OffscreenRenderer renderer_;

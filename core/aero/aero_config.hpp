@@ -18,6 +18,7 @@ enum class WakeModel {
   prescribed,  // wake nodes move with the freestream
   free,        // wake nodes move with the local velocity: freestream + bound and wake vorticity (roll-up)
 };
+const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free": the case file's words
 
 // Air velocity far from the wings in {i} (CONVENTIONS.md): U (cos a cos b, -sin b, sin a cos b).
 struct Freestream {

@@ -31,6 +31,15 @@ T panel_blend(const std::vector<T>& f, const Lattice& l, int i, int j, double u)
 
 }  // namespace
 
+const char* wake_model_name(WakeModel model) {
+  switch (model) {
+    case WakeModel::none: return "none";
+    case WakeModel::prescribed: return "prescribed";
+    case WakeModel::free: return "free";
+  }
+  return "?";
+}
+
 Vec3 Freestream::velocity() const {
   return speed * Vec3(std::cos(alpha) * std::cos(beta), -std::sin(beta), std::sin(alpha) * std::cos(beta));
 }

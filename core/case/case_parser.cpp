@@ -15,7 +15,7 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
   c.file = file;
   c.name = top.optional_string("name").value_or(file.stem().string());
   top.optional_string("description");
-  for (const char* section : {"flow", "wing", "lattice", "motion", "wake", "time", "structure", "coupling"}) top.has(section);
+  for (const char* section : {"flow", "wing", "lattice", "motion", "wake", "time", "structure", "coupling", "render"}) top.has(section);
   top.reject_unknown_keys();  // a misspelt section is named before it is reported missing
 
   const TomlSection flow = top.table("flow");
@@ -34,6 +34,7 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
     if (c.coupling.condition == WingCondition::Free && c.motion.kind != MotionKind::RootAngles)
       coupling->fail("wing", "a free wing is driven at the root: [motion] kind must be \"root_angles\"");
   }
+  if (auto render = top.optional_table("render")) c.render = parse_render_section(*render);
   return c;
 }
 

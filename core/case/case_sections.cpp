@@ -155,6 +155,28 @@ MotionSpec parse_motion_section(const TomlSection& s, const std::filesystem::pat
   return m;
 }
 
+RenderSpec parse_render_section(const TomlSection& s) {
+  constexpr double kRad = M_PI / 180.0;
+  RenderSpec r;
+  if (const auto field = s.optional_choice("field", scene::wing_field_names()))
+    r.field = static_cast<scene::WingField>(*field);
+  const auto preset = s.optional_choice("camera", scene::camera_preset_names());
+  const auto azimuth = s.optional_number("azimuth_deg");
+  const auto elevation = s.optional_number("elevation_deg");
+  const auto distance = s.optional_positive("distance", "times the distance that frames the wings and wake");
+  if (preset || azimuth || elevation || distance) {
+    r.camera = scene::camera_preset(scene::camera_preset_names()[preset.value_or(0)], "camera");
+    if (azimuth) r.camera->azimuth = *azimuth * kRad;
+    if (elevation) {
+      if (std::abs(*elevation) > 90) s.fail("elevation_deg", "expected an angle in [-90, 90] deg, got " + format_number(*elevation));
+      r.camera->elevation = *elevation * kRad;
+    }
+    if (distance) r.camera->distance = *distance;
+  }
+  s.reject_unknown_keys();
+  return r;
+}
+
 WakeSpec parse_wake_section(const TomlSection& s) {
   WakeSpec w;
   w.model = s.choice_or("model",

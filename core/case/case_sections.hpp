@@ -17,6 +17,7 @@ LatticeSpec parse_lattice_section(const TomlSection& lattice);
 MotionSpec parse_motion_section(const TomlSection& motion, const std::filesystem::path& case_dir);
 WakeSpec parse_wake_section(const TomlSection& wake);
 TimeSpec parse_time_section(const TomlSection& time, const MotionSpec& motion);
+RenderSpec parse_render_section(const TomlSection& render);
 
 // A file named by `key`: "asset:<relative>" is a shipped asset (asset_path()), anything else is relative
 // to `case_dir` (absolute paths stay). Throws InputError naming the key if the file does not exist.

@@ -13,6 +13,7 @@
 #include "core/geometry/lattice.hpp"
 #include "core/kinematics/periodic_signal.hpp"
 #include "core/coupling/coupling_options.hpp"
+#include "core/scene/view_spec.hpp"
 #include "core/structure/structure_options.hpp"
 
 namespace flapsim {
@@ -90,6 +91,13 @@ struct TimeSpec {
   int steps = 0;    // `cycles` = c gives round(c T / dt) + 1, the last step at t = c T
 };
 
+// [render]: how `flapsim render` and `flapsim view` show the case where their options do not say otherwise.
+struct RenderSpec {
+  std::optional<scene::WingField> field;     // `field`
+  std::optional<scene::CameraOrbit> camera;  // `camera` preset (default "iso"), then `azimuth_deg`,
+                                             // `elevation_deg` and `distance` over it; unset if none is given
+};
+
 struct CaseSpec {
   std::string name;            // `name`, or the file's stem
   std::filesystem::path file;  // the CASE.toml read
@@ -101,6 +109,7 @@ struct CaseSpec {
   TimeSpec time;
   std::optional<StructureOptions> structure;  // [structure] (core/structure/structure_options.hpp), if given
   CouplingOptions coupling;                   // [coupling]; needs [structure] (core/coupling/coupling_options.hpp)
+  RenderSpec render;                          // [render]
 };
 
 // Reads and validates a case. Throws InputError "<file>:<line>: [section] key: <what was expected>" for the

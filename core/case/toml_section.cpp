@@ -92,6 +92,15 @@ void TomlSection::fail_missing(std::string_view key, std::string_view expected) 
   fail(key, "missing required key (expected " + std::string(expected) + ")");
 }
 
+std::optional<std::size_t> TomlSection::optional_choice(std::string_view key,
+                                                        const std::vector<std::string>& names) const {
+  const std::optional<std::string> got = optional_string(key);
+  if (!got) return std::nullopt;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == *got) return k;
+  fail_choice(key, *got, std::vector<std::string_view>(names.begin(), names.end()));
+}
+
 void TomlSection::fail_choice(std::string_view key, const std::string& got,
                               const std::vector<std::string_view>& names) const {
   fail(key, "expected one of " + join(names) + ", got \"" + got + "\"");

@@ -47,6 +47,8 @@ class TomlSection {
   std::vector<double> numbers_or_empty(std::string_view key) const;  // an array of numbers; [] if absent
 
   // One of the named options; the error lists them all.
+  // The same for names known only at run time: the position of the value in `names`, if the key is given.
+  std::optional<std::size_t> optional_choice(std::string_view key, const std::vector<std::string>& names) const;
   template <class E>
   E choice_or(std::string_view key, std::initializer_list<std::pair<std::string_view, E>> options, E fallback) const;
 

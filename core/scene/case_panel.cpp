@@ -45,15 +45,6 @@ Rows amplitude_rows(const MotionSpec& m) {
   return rows;
 }
 
-const char* wake_name(WakeModel w) {
-  switch (w) {
-    case WakeModel::none: return "none";
-    case WakeModel::prescribed: return "prescribed";
-    case WakeModel::free: return "free";
-  }
-  return "?";
-}
-
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> case_panel_rows(const CaseSpec& spec) {
@@ -67,7 +58,7 @@ std::vector<std::pair<std::string, std::string>> case_panel_rows(const CaseSpec&
   const Rows rest = {
       {"speed", format("%.3g m/s", spec.flow.speed)},
       {"stiffness factor", !st ? "- (rigid)" : st->stiffness_factor ? format("%.3g", *st->stiffness_factor) : "model's"},
-      {"wake model", wake_name(spec.wake.model)},
+      {"wake model", wake_model_name(spec.wake.model)},
       {"wing", !st ? "rigid" : spec.coupling.condition == WingCondition::Free ? "free (elastic)" : "forced"},
   };
   rows.insert(rows.end(), rest.begin(), rest.end());

@@ -25,24 +25,6 @@ constexpr float arrow_px = 2.0f;
 constexpr float wake_quad_alpha = 0.35f;
 }  // namespace style
 
-struct Preset {
-  const char* name;
-  double azimuth_deg, elevation_deg;
-};
-constexpr std::array<Preset, 5> kPresets = {{
-    {"iso", 40, 25},
-    {"front_underside", 25, -30},
-    {"top", 0, 90},
-    {"side", 90, 0},
-    {"front", 0, 0},
-}};
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 // The value at fraction q of the sorted values (nearest rank); `values` is reordered.
 double quantile(std::vector<double>& values, double q) {
   const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
@@ -234,33 +216,6 @@ std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingScene
 }
 
 }  // namespace
-
-const std::vector<std::string>& wing_field_names() {
-  static const std::vector<std::string> names = {"delta_cp", "circulation", "deflection", "none"};
-  return names;
-}
-
-WingField parse_wing_field(const std::string& name, const std::string& what) {
-  const auto& names = wing_field_names();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw InputError(what + ": unknown field '" + name + "'; valid fields: " + joined(names));
-  return static_cast<WingField>(it - names.begin());
-}
-
-const std::vector<std::string>& camera_preset_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const Preset& p : kPresets) n.emplace_back(p.name);
-    return n;
-  }();
-  return names;
-}
-
-CameraOrbit camera_preset(const std::string& name, const std::string& what) {
-  for (const Preset& p : kPresets)
-    if (name == p.name) return {p.azimuth_deg * kRad, p.elevation_deg * kRad, 1.0};
-  throw InputError(what + ": unknown camera preset '" + name + "'; valid presets: " + joined(camera_preset_names()));
-}
 
 std::vector<double> field_values(const WingSnapshot& wing, WingField field) {
   switch (field) {

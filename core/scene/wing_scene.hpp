@@ -15,27 +15,9 @@
 #include "core/aero/snapshot.hpp"
 #include "core/scene/colour_map.hpp"
 #include "core/scene/scene.hpp"
+#include "core/scene/view_spec.hpp"
 
 namespace flapsim::scene {
-
-enum class WingField { DeltaCp, Circulation, Deflection, None };
-
-// "delta_cp", "circulation", "deflection", "none"; parse throws InputError "<what>: ..." listing them.
-const std::vector<std::string>& wing_field_names();
-WingField parse_wing_field(const std::string& name, const std::string& what);
-
-// Where the camera looks from, about the centre of what it frames: azimuth 0 is from ahead (-x, the way
-// the moth faces), positive towards the right wing (+y); elevation positive from above (+z).
-struct CameraOrbit {
-  double azimuth = 0;    // rad
-  double elevation = 0;  // rad
-  double distance = 1;   // multiple of the distance at which the framed bounds just fill the view
-};
-
-// "iso" (the default: ahead, right and above), "front_underside" (Fig. 5: ahead and below, looking at
-// the wake), "top", "side" (from the right), "front". Throws InputError "<what>: ..." listing them.
-const std::vector<std::string>& camera_preset_names();
-CameraOrbit camera_preset(const std::string& name, const std::string& what);
 
 // What a wing scene draws, Box2D-style: a definition with defaults.
 struct WingSceneOptions {
@@ -46,7 +28,7 @@ struct WingSceneOptions {
   bool axes = true;
   bool freestream_arrow = true;
   bool body = true;
-  CameraOrbit camera = {40.0 * M_PI / 180.0, 25.0 * M_PI / 180.0, 1.0};  // = camera_preset("iso")
+  CameraOrbit camera;  // = camera_preset("iso")
   int width_px = 1280, height_px = 720;  // the image's size: the view's aspect, the plot strip's height
   Vec3 freestream{1, 0, 0};               // V_inf in {i}, m/s: the arrow's direction and label
   std::optional<Panel> panel;             // title, rows and plot from the caller; a "time (step)" row added

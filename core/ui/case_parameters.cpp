@@ -104,15 +104,6 @@ CaseSpec with_parameters(const CaseSpec& base, const CaseParameters& p) {
   return spec;
 }
 
-const char* wake_model_name(WakeModel model) {
-  switch (model) {
-    case WakeModel::none: return "none";
-    case WakeModel::prescribed: return "prescribed";
-    case WakeModel::free: return "free";
-  }
-  return "?";
-}
-
 const char* wing_condition_name(WingCondition condition) {
   return condition == WingCondition::Free ? "free" : "forced";
 }

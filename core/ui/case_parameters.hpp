@@ -37,7 +37,6 @@ ParameterAvailability availability_of(const CaseSpec& spec);
 // condition. Throws InputError naming the parameter when a value is out of range or not available.
 CaseSpec with_parameters(const CaseSpec& base, const CaseParameters& p);
 
-const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free"
 const char* wing_condition_name(WingCondition condition);  // "forced", "free"
 // Inverses; throw InputError naming `key` for another name.
 WakeModel parse_wake_model(const std::string& name, const std::string& key);

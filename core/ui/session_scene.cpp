@@ -26,23 +26,18 @@ scene::Bounds wing_reach(const CaseSpec& spec) {
   return b;
 }
 
-scene::WingField wing_field(Field field) {
-  switch (field) {
-    case Field::DeltaCp: return scene::WingField::DeltaCp;
-    case Field::Circulation: return scene::WingField::Circulation;
-    case Field::Deflection: return scene::WingField::Deflection;
-  }
-  return scene::WingField::DeltaCp;
-}
-
 scene::CameraOrbit camera_orbit(const Orbit& orbit) {
   return {orbit.azimuth_deg * kDeg, orbit.elevation_deg * kDeg, 1.0 / orbit.zoom};
+}
+
+Orbit session_orbit(const scene::CameraOrbit& camera) {
+  return clamped({camera.azimuth / kDeg, camera.elevation / kDeg, 1.0 / camera.distance});
 }
 
 scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, const scene::WingSceneScales& scales,
                            double aspect, double right) {
   scene::WingSceneOptions o;
-  o.field = wing_field(state.draw.field);
+  o.field = state.draw.field;
   o.wake_lines = state.draw.wake;
   o.wireframe = state.draw.panel_edges;
   o.camera = camera_orbit(state.orbit);

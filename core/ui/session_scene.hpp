@@ -19,8 +19,8 @@ inline constexpr double kPanelWidthFraction = 0.34;
 // undeformed shape: twist and deflection left out).
 scene::Bounds wing_reach(const CaseSpec& spec);
 
-scene::WingField wing_field(Field field);
 scene::CameraOrbit camera_orbit(const Orbit& orbit);  // distance 1 / zoom
+Orbit session_orbit(const scene::CameraOrbit& camera);  // the inverse, within the pointer's limits (clamped)
 
 // `scales` are the run's colour ranges with the framing replaced by wing_reach(); `aspect` is the image's
 // width / height; `right` the viewport's right edge (fraction of width: less than 1 leaves room for a

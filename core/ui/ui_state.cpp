@@ -29,12 +29,6 @@ Setter number_into(double CaseParameters::*field) {
   return [field](UiState& s, const nlohmann::json& v, const std::string& key) { s.parameters.*field = number(v, key); };
 }
 
-Field parse_field(const std::string& name, const std::string& key) {
-  for (Field f : {Field::DeltaCp, Field::Circulation, Field::Deflection})
-    if (name == field_name(f)) return f;
-  throw InputError(key, 0, "expected \"delta_cp\", \"circulation\" or \"deflection\", not \"" + name + "\"");
-}
-
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
       {"frequency_hz", number_into(&CaseParameters::frequency_hz)},
@@ -59,7 +53,7 @@ const std::map<std::string, Setter>& setters() {
       {"azimuth_deg", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.orbit.azimuth_deg = number(v, k); }},
       {"elevation_deg", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.orbit.elevation_deg = number(v, k); }},
       {"zoom", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.orbit.zoom = number(v, k); }},
-      {"field", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.field = parse_field(text(v, k), k); }},
+      {"field", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.field = scene::parse_wing_field(text(v, k), k); }},
       {"wake_visible", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.wake = boolean(v, k); }},
       {"panel_edges", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.panel_edges = boolean(v, k); }},
       {"modes", [](UiState& s, const nlohmann::json& v, const std::string& k) { s.draw.modes = boolean(v, k); }},
@@ -77,15 +71,6 @@ const std::map<std::string, Setter>& setters() {
 }
 
 }  // namespace
-
-const char* field_name(Field field) {
-  switch (field) {
-    case Field::DeltaCp: return "delta_cp";
-    case Field::Circulation: return "circulation";
-    case Field::Deflection: return "deflection";
-  }
-  return "?";
-}
 
 Orbit clamped(Orbit o) {
   o.azimuth_deg = std::fmod(o.azimuth_deg, 360.0);
@@ -127,7 +112,7 @@ nlohmann::json settings_of(const UiState& s) {
           {"azimuth_deg", s.orbit.azimuth_deg},
           {"elevation_deg", s.orbit.elevation_deg},
           {"zoom", s.orbit.zoom},
-          {"field", field_name(s.draw.field)},
+          {"field", scene::wing_field_name(s.draw.field)},
           {"wake_visible", s.draw.wake},
           {"panel_edges", s.draw.panel_edges},
           {"modes", s.draw.modes},

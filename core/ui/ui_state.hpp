@@ -8,12 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/scene/view_spec.hpp"
 #include "core/ui/case_parameters.hpp"
 
 namespace flapsim::ui {
-
-enum class Field { DeltaCp, Circulation, Deflection };
-const char* field_name(Field field);  // "delta_cp", "circulation", "deflection"
 
 struct Playback {
   bool playing = false;
@@ -33,7 +31,7 @@ inline constexpr double kMinElevationDeg = -89, kMaxElevationDeg = 89, kMinZoom 
 Orbit clamped(Orbit orbit);
 
 struct DrawOptions {
-  Field field = Field::DeltaCp;
+  scene::WingField field = scene::WingField::DeltaCp;
   bool wake = true;
   bool panel_edges = true;
   bool modes = false;       // the mode-shape view instead of the run

@@ -188,6 +188,43 @@ TEST(CaseErrors, CouplingDefaults) {
   EXPECT_FALSE(parse_case(coupled("structure = \"dynamic\"\ndeflection_rate = false"), "/cases/good.toml").coupling.deflection_rate);
 }
 
+TEST(CaseErrors, RenderKeys) {
+  EXPECT_EQ(error_of(kGood + "[render]\ncamera = \"below\"\n"),
+            "/cases/bad.toml:20: [render] camera: expected one of 'iso', 'front_underside', 'top', 'side', 'front', "
+            "got \"below\"");
+  EXPECT_EQ(error_of(kGood + "[render]\nfield = \"pressure\"\n"),
+            "/cases/bad.toml:20: [render] field: expected one of 'delta_cp', 'circulation', 'deflection', 'none', "
+            "got \"pressure\"");
+  EXPECT_EQ(error_of(kGood + "[render]\nelevation_deg = 95\n"),
+            "/cases/bad.toml:20: [render] elevation_deg: expected an angle in [-90, 90] deg, got 95");
+  EXPECT_EQ(error_of(kGood + "[render]\ndistance = 0\n"),
+            "/cases/bad.toml:20: [render] distance: expected a positive number (times the distance that frames the "
+            "wings and wake), got 0");
+  EXPECT_EQ(error_of(kGood + "[render]\nazimuth = 10\n"),
+            "/cases/bad.toml:20: [render] unknown key 'azimuth'; expected one of 'azimuth_deg', 'camera', 'distance', "
+            "'elevation_deg', 'field'");
+}
+
+// docs/case-format.md, [render]: nothing set without the section; the keys over the preset's orbit.
+TEST(CaseErrors, RenderDefaultsAndOverrides) {
+  const RenderSpec none = parse_case(kGood, "/cases/good.toml").render;
+  EXPECT_FALSE(none.field);
+  EXPECT_FALSE(none.camera);
+  const RenderSpec r = parse_case(kGood + "[render]\nfield = \"circulation\"\ncamera = \"front_underside\"\n"
+                                          "elevation_deg = -45\ndistance = 1.5\n",
+                                  "/cases/good.toml").render;
+  EXPECT_EQ(r.field, scene::WingField::Circulation);
+  ASSERT_TRUE(r.camera);
+  EXPECT_DOUBLE_EQ(r.camera->azimuth, 25 * M_PI / 180);  // the preset's (docs/rendering.md)
+  EXPECT_DOUBLE_EQ(r.camera->elevation, -45 * M_PI / 180);
+  EXPECT_DOUBLE_EQ(r.camera->distance, 1.5);
+  // An angle alone starts from the default preset, iso (40, 25).
+  const RenderSpec angle = parse_case(kGood + "[render]\nazimuth_deg = 90\n", "/cases/good.toml").render;
+  ASSERT_TRUE(angle.camera);
+  EXPECT_DOUBLE_EQ(angle.camera->azimuth, M_PI / 2);
+  EXPECT_DOUBLE_EQ(angle.camera->elevation, 25 * M_PI / 180);
+}
+
 TEST(CaseErrors, FreeWingNeedsARootDrive) {
   EXPECT_EQ(error_of(coupled("wing = \"free\"")),
             "/cases/bad.toml:22: [coupling] wing: a free wing is driven at the root: [motion] kind must be \"root_angles\"");

@@ -103,7 +103,7 @@ TEST(UiSettings, ApplyNamedKeys) {
   EXPECT_TRUE(s.playback.playing);
   EXPECT_EQ(s.orbit.zoom, ui::kMaxZoom);
   EXPECT_EQ(s.orbit.elevation_deg, ui::kMinElevationDeg);
-  EXPECT_EQ(s.draw.field, ui::Field::Circulation);
+  EXPECT_EQ(s.draw.field, scene::WingField::Circulation);
   // settings_of gives back what apply_settings reads.
   ui::UiState copy;
   ui::apply_settings(copy, ui::settings_of(s), "copy");

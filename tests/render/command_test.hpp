@@ -45,11 +45,16 @@ class CommandTest : public ::testing::Test {
     while (std::fgets(buffer, sizeof buffer, pipe)) run.out += buffer;
     const int raw = pclose(pipe);
     run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::stringstream err;
-    err << std::ifstream(err_file).rdbuf();
-    run.err = err.str();
+    run.err = contents(err_file);
     std::filesystem::remove(err_file);
     return run;
+  }
+
+  // The bytes of a file ("" if it cannot be read).
+  static std::string contents(const std::filesystem::path& file) {
+    std::stringstream s;
+    s << std::ifstream(file, std::ios::binary).rdbuf();
+    return s.str();
   }
 
   // `flapsim <args>` stops before any work: exit status 2, one stderr line containing `error`, nothing

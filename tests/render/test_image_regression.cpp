@@ -68,6 +68,16 @@ TEST_F(ImageRegression, ModesFigureMoth) {
   EXPECT_TRUE(matches_capture(image, "modes_figure_moth", renderer().context().description()));
 }
 
+// A frame of `flapsim modes --animate 1` at 640 x 360: the panel's long row names leave no room for a value
+// column, so each value goes under its name and all four rows show.
+TEST_F(ImageRegression, ModeAnimationFrame) {
+  const FeModel model = assemble_fe_model(load_wing_model(asset_path("moth/model.toml")), StructureOptions{});
+  const std::vector<Mode> modes = modal_analysis(model, {.modes = 1});
+  const double exaggeration = 0.25 * model.wing.planform.span();
+  const render::Image image = renderer().render(scene::mode_scene(model, modes[0], exaggeration, 2.0 * std::numbers::pi / 3));
+  EXPECT_TRUE(matches_capture(image, "mode_animation_frame", renderer().context().description()));
+}
+
 // The forces figure's layout on three synthetic runs (closed-form curves, no solver), so the test is fast;
 // `flapsim figures` draws it from the shipped cases (tests/render/test_figure_command.cpp).
 TEST_F(ImageRegression, ForcesFigureSynthetic) {

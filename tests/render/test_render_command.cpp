@@ -66,6 +66,21 @@ TEST_F(RenderCommand, VideoBesideTheFrames) {
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
 }
 
+// The case's [render] section sets the camera and field (docs/case-format.md); the command line wins over it.
+TEST_F(RenderCommand, TheCaseSetsTheViewAndOptionsWin) {
+  std::ofstream(dir() / "moth.toml") << kCoarseMoth;
+  std::ofstream(dir() / "top.toml") << kCoarseMoth << "[render]\ncamera = \"top\"\nfield = \"circulation\"\n";
+  const std::string common = " --cycles 0.05 --size 160x90 --gl osmesa -q --no-panels";
+  auto frame = [&](const std::string& out) { return contents(dir() / out / "frames/frame_00002.png"); };
+  ASSERT_EQ(flapsim("render moth.toml -o default" + common).status, 0);
+  ASSERT_EQ(flapsim("render moth.toml -o options --camera top --field circulation" + common).status, 0);
+  ASSERT_EQ(flapsim("render top.toml -o case" + common).status, 0);
+  ASSERT_EQ(flapsim("render top.toml -o overridden --camera iso --field delta_cp" + common).status, 0);
+  EXPECT_EQ(frame("case"), frame("options"));
+  EXPECT_NE(frame("case"), frame("default"));
+  EXPECT_EQ(frame("overridden"), frame("default"));
+}
+
 TEST_F(RenderCommand, BadOptionsStopWithOneLineAndNoOutput) {
   std::ofstream(dir() / "moth.toml") << kCoarseMoth;
   struct Case {

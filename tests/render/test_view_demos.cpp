@@ -62,4 +62,24 @@ TEST_F(ViewDemo, ABadScriptStopsWithOneLineAndNoOutput) {
   EXPECT_FALSE(fs::exists(dir() / "demo"));
 }
 
+// --video: the demo also as an MP4 at the script's fps (decoding is tested in test_video_encoder.cpp), no
+// partial file left; a video needs a whole fps and --script.
+TEST_F(ViewDemo, VideoBesideTheFrames) {
+  std::ofstream(dir() / "short.json") << R"({"case": ")" << (kDemos / ".." / "cases" / "manduca_nowake.toml").string()
+                                      << R"(", "fps": 10, "duration_s": 0.5, "actions": [{"at_s": 0, "set": {"playing": true}}]})";
+  const Run r = flapsim("view --script short.json --size 160x90 --gl osmesa -o demo --video");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("demo/short.mp4\n"), std::string::npos) << r.out;
+  EXPECT_EQ(frames_in(dir() / "demo/frames"), 5);
+  ASSERT_TRUE(fs::exists(dir() / "demo/short.mp4"));
+  EXPECT_GT(fs::file_size(dir() / "demo/short.mp4"), 1000u);
+  for (const auto& entry : fs::directory_iterator(dir() / "demo"))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+
+  std::ofstream(dir() / "odd.json") << R"({"fps": 7.5, "duration_s": 1, "actions": []})";
+  expect_refused("view --script odd.json --size 160x90 --gl osmesa -o odd --video",
+                 "flapsim: error: odd.json: fps: a video needs a whole number of frames per second in 1 .. 240", 3);
+  expect_refused("view --video -o none", "flapsim: error: --video: only with --script", 3);
+}
+
 }  // namespace
