@@ -1,11 +1,14 @@
 // The wing model figure: building its scene (no GL) and drawing it offscreen (render + read back), at
 // the image tests' 640 x 360 and the figure's default 1280 x 720; and a frame of `flapsim render` of the
 // forced moth with a 3-beat wake at 1280 x 720, with and without the overlay (panel with force history,
-// colour bar, labels, time). llvmpipe draws with LP_NUM_THREADS threads (default: one per core).
-// Results in docs/performance.md.
+// colour bar, labels, time), and with each frame also encoded into an MP4 as `flapsim render --video`
+// does. llvmpipe draws with LP_NUM_THREADS threads (default: one per core). The moth frames report the
+// process's CPU time (every thread's: the caller's and llvmpipe's), which a shared machine's load does
+// not inflate as it does the wall time. Results in docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,7 @@
 #include "core/scene/mesh_figure.hpp"
 #include "core/scene/wing_scene.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "render/video_encoder.hpp"
 
 using namespace flapsim;
 
@@ -89,7 +93,19 @@ void BM_RenderMothWakeFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(scene));
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderMothWakeFrame)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderMothWakeFrame)->Arg(1)->Arg(0)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
+// The frame with the overlay, rendered and encoded (libx264 with VideoOptions' defaults, one encoder
+// thread): the per-frame cost of `flapsim render --video`. The partial file is removed at the end.
+void BM_RenderAndEncodeMothWakeFrame(benchmark::State& state) {
+  static const scene::Scene scene = moth_three_beat_frame(true);
+  render::OffscreenRenderer renderer(render::GlBackend::OSMesa, 1280, 720);
+  render::VideoEncoder encoder(std::filesystem::temp_directory_path() / "flapsim_bench_render.mp4", 1280, 720, 30);
+  state.SetLabel("overlay, " + encoder.encoder_name() + ", " + renderer.context().renderer());
+  for (auto _ : state) encoder.add(renderer.render(scene));
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderAndEncodeMothWakeFrame)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

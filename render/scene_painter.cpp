@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <vector>
 
 #include "render/gl_api.hpp"
 #include "render/scene_shaders.hpp"
@@ -20,8 +21,10 @@ void push(std::vector<float>& out, const Vec3& v) {
 }
 void push(std::vector<float>& out, const scene::Colour& c) { out.insert(out.end(), {c.r, c.g, c.b, c.a}); }
 
-// The two triangles of a quad, as corners (u, v) with u, v in {0, 1}.
-constexpr float kQuadCorners[6][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
+// A quad's four corners (u, v) with u, v in {0, 1}, and its two triangles as indices into them. Indexed,
+// each corner is shaded once instead of once per triangle, and a quad uploads 4 vertices instead of 6.
+constexpr float kQuadCorners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+constexpr GLuint kQuadTriangles[6] = {0, 1, 2, 0, 2, 3};
 
 bool opaque(const scene::Scene& s, std::size_t triangle) {
   for (std::size_t k = 3 * triangle; k < 3 * triangle + 3; ++k)
@@ -42,11 +45,12 @@ constexpr int floats(std::initializer_list<int> layout) {
 
 }  // namespace
 
-ScenePainter::Batch ScenePainter::make_batch(std::initializer_list<int> attribute_sizes) {
+ScenePainter::Batch ScenePainter::make_batch(std::initializer_list<int> attribute_sizes, GLuint quad_indices) {
   Batch b;
   glGenVertexArrays(1, &b.vertex_array);
   glGenBuffers(1, &b.buffer);
   glBindVertexArray(b.vertex_array);
+  if (quad_indices != 0) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quad_indices);  // part of the vertex array's state
   glBindBuffer(GL_ARRAY_BUFFER, b.buffer);
   const int stride = floats(attribute_sizes) * sizeof(float);
   int location = 0, offset = 0;
@@ -64,23 +68,50 @@ ScenePainter::ScenePainter()
     : mesh_("mesh", shaders::kMeshVertex, shaders::kMeshFragment),
       segments_("segments", shaders::kSegmentVertex, shaders::kSegmentFragment),
       points_("points", shaders::kPointVertex, shaders::kPointFragment),
-      mesh_batch_(make_batch(kMeshLayout)),
-      segment_batch_(make_batch(kSegmentLayout)),
-      point_batch_(make_batch(kPointLayout)) {}
+      quad_indices_(make_buffer()),
+      mesh_batch_(make_batch(kMeshLayout, 0)),
+      segment_batch_(make_batch(kSegmentLayout, quad_indices_)),
+      point_batch_(make_batch(kPointLayout, quad_indices_)) {}
 
 ScenePainter::~ScenePainter() {
   for (const Batch& b : {mesh_batch_, segment_batch_, point_batch_}) {
     glDeleteBuffers(1, &b.buffer);
     glDeleteVertexArrays(1, &b.vertex_array);
   }
+  glDeleteBuffers(1, &quad_indices_);
 }
 
-void ScenePainter::upload_and_draw(const Batch& batch, int floats_per_vertex) {
-  if (staging_.empty()) return;
+GLuint ScenePainter::make_buffer() {
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  return buffer;
+}
+
+void ScenePainter::upload(const Batch& batch) {
   glBindVertexArray(batch.vertex_array);
   glBindBuffer(GL_ARRAY_BUFFER, batch.buffer);
   glBufferData(GL_ARRAY_BUFFER, staging_.size() * sizeof(float), staging_.data(), GL_STREAM_DRAW);
+}
+
+void ScenePainter::upload_and_draw_triangles(const Batch& batch, int floats_per_vertex) {
+  if (staging_.empty()) return;
+  upload(batch);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(staging_.size() / floats_per_vertex));
+}
+
+void ScenePainter::upload_and_draw_quads(const Batch& batch, std::size_t quads) {
+  if (quads == 0) return;
+  upload(batch);
+  // The indices depend only on the quad count: uploaded again only when a scene has more quads than any before.
+  if (quads > indexed_quads_) {
+    std::vector<GLuint> indices;
+    indices.reserve(6 * quads);
+    for (std::size_t q = 0; q < quads; ++q)
+      for (GLuint corner : kQuadTriangles) indices.push_back(static_cast<GLuint>(4 * q) + corner);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(GLuint), indices.data(), GL_STATIC_DRAW);
+    indexed_quads_ = quads;
+  }
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(6 * quads), GL_UNSIGNED_INT, nullptr);
 }
 
 void ScenePainter::draw(const scene::Scene& scene, const ViewTransform& view, int image_height, float pixel_scale) {
@@ -129,7 +160,7 @@ void ScenePainter::draw_triangles(const scene::Scene& scene, bool translucent) {
       push(staging_, scene.triangles[k].colour);
     }
   }
-  upload_and_draw(mesh_batch_, floats(kMeshLayout));
+  upload_and_draw_triangles(mesh_batch_, floats(kMeshLayout));
 }
 
 void ScenePainter::draw_segments(const scene::Scene& scene) {
@@ -143,7 +174,7 @@ void ScenePainter::draw_segments(const scene::Scene& scene) {
       staging_.push_back(s.width_px);
     }
   }
-  upload_and_draw(segment_batch_, floats(kSegmentLayout));
+  upload_and_draw_quads(segment_batch_, scene.segments.size());
 }
 
 void ScenePainter::draw_points(const scene::Scene& scene) {
@@ -157,7 +188,7 @@ void ScenePainter::draw_points(const scene::Scene& scene) {
       staging_.push_back(static_cast<float>(p.marker));
     }
   }
-  upload_and_draw(point_batch_, floats(kPointLayout));
+  upload_and_draw_quads(point_batch_, scene.points.size());
 }
 
 }  // namespace flapsim::render

@@ -61,7 +61,7 @@ void main() {
   vec2 along = length(d) > 1e-6 ? normalize(d) : vec2(1.0, 0.0);
   vec2 across = vec2(-along.y, along.x);
   v_half_width = 0.5 * a_width * u_scale;
-  float reach = v_half_width + 1.0;
+  float reach = v_half_width + 0.5;  // where the fragment shader's cover reaches 0
   bool at_to = a_corner.x > 0.5;
   v_across = a_corner.y * reach;
   v_colour = a_colour;
@@ -96,7 +96,7 @@ flat out int v_marker;
 void main() {
   vec4 c = u_view_projection * vec4(a_centre, 1.0);
   v_radius = 0.5 * a_size * u_scale;
-  float reach = v_radius + 1.0;
+  float reach = v_radius + 0.5;  // where the fragment shader's cover reaches 0
   v_local = a_corner * reach;
   v_colour = a_colour;
   v_marker = int(a_marker + 0.5);
