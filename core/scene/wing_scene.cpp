@@ -23,7 +23,7 @@ constexpr Colour vein{0.30f, 0.17f, 0.05f, 1.0f};
 constexpr Colour node{0.05f, 0.05f, 0.05f, 1.0f};
 constexpr float wireframe_px = 1.0f;
 constexpr float vein_px = 2.0f;
-constexpr float node_px = 4.0f;
+constexpr float node_px = 2.5f;  // small: 61 nodes a wing crowd a wing seen from afar
 constexpr float wake_px = 1.5f;
 constexpr float arrow_px = 2.0f;
 constexpr float wake_quad_alpha = 0.35f;
