@@ -7,14 +7,22 @@ target_compile_definitions(flapsim_cli_tests PRIVATE FLAPSIM_BINARY="$<TARGET_FI
 add_dependencies(flapsim_cli_tests flapsim)
 gtest_discover_tests(flapsim_cli_tests DISCOVERY_TIMEOUT 60)
 
-# `flapsim view`'s server as a client meets it (cpp-httplib's client): the token, bad requests, events that
-# restart the run, and a clean stop on SIGTERM.
+# `flapsim view` as a client meets it: the server through cpp-httplib's client (the token, bad requests, events
+# that restart the run, a clean stop on SIGTERM), and the page in headless Chromium (label "browser"; it fails
+# with a hint to run scripts/setup --tests when chromium is missing). view_process.cpp starts the session for both.
 if(FLAPSIM_WITH_RENDER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_library(flapsim_view_process STATIC view_process.cpp)
+  target_link_libraries(flapsim_view_process PUBLIC flapsim_core PkgConfig::HTTPLIB)
+  target_compile_definitions(flapsim_view_process PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>")
+  add_dependencies(flapsim_view_process flapsim)
+
   add_executable(flapsim_view_tests test_view_server.cpp)
-  target_link_libraries(flapsim_view_tests PRIVATE flapsim_core GTest::gtest GTest::gtest_main PkgConfig::HTTPLIB)
-  target_compile_definitions(flapsim_view_tests PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>")
-  add_dependencies(flapsim_view_tests flapsim)
+  target_link_libraries(flapsim_view_tests PRIVATE flapsim_view_process GTest::gtest GTest::gtest_main)
   gtest_discover_tests(flapsim_view_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(flapsim_browser_tests test_browser.cpp headless_chromium.cpp)
+  target_link_libraries(flapsim_browser_tests PRIVATE flapsim_view_process GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(flapsim_browser_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS browser TIMEOUT 60)
 endif()

@@ -1,0 +1,127 @@
+// `flapsim view` end to end in headless Chromium (issue 7): the page at the printed URL shows the first run's
+// frame, a mouse drag on the speed slider (real input events on the page, at the slider's place in the image
+// scaled to the img's box) restarts the run, and a new, different frame arrives; a wrong token gets a 403.
+// The page's img carries data-frame (the frame's number) and data-run ("generation:state:done/steps"),
+// assets/view/view.js. Needs Debian's chromium (scripts/setup --tests); it fails, never skips, without it.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/app/headless_chromium.hpp"
+#include "tests/app/view_process.hpp"
+
+using nlohmann::json;
+
+namespace flapsim::test_support {
+namespace {
+
+constexpr auto kRunTimeout = std::chrono::seconds(30);
+
+// The page's frame as {frame, run} once the img shows frame `id`, fully loaded; null before.
+std::string frame_shown(const std::string& id) {
+  return "(() => { const img = document.getElementById('frame');"
+         " return img && img.dataset.frame === '" + id + "' && img.complete && img.naturalWidth > 0"
+         " ? { frame: Number(img.dataset.frame), run: img.dataset.run } : null; })()";
+}
+
+// Where the img is on the page (CSS pixels) and how many of them one image pixel is.
+struct ImageBox {
+  double left = 0, top = 0, width = 0, height = 0, scale_x = 1, scale_y = 1;
+  json point(ImagePoint p) const { return {{"x", left + p.x * scale_x}, {"y", top + p.y * scale_y}}; }
+  json clip() const { return {{"x", left}, {"y", top}, {"width", width}, {"height", height}, {"scale", 1}}; }
+};
+
+ImageBox image_box(BrowserPage& page) {
+  const json b = page.evaluate("find the frame on the page",
+                               "(() => { const img = document.getElementById('frame'), b = img.getBoundingClientRect();"
+                               " return [b.left, b.top, b.width, b.height, img.naturalWidth, img.naturalHeight]; })()");
+  const double width = b[2], height = b[3], natural_width = b[4], natural_height = b[5];
+  return {b[0], b[1], width, height, width / natural_width, height / natural_height};
+}
+
+std::string screenshot(BrowserPage& page, const std::string& step) {
+  return page.call(step, "Page.captureScreenshot", {{"format", "png"}, {"clip", image_box(page).clip()}}).at("data");
+}
+
+// Presses the left button at `press`, moves to `release` with it held, releases: what a user's drag sends.
+void drag(BrowserPage& page, const SliderDrag& d) {
+  const ImageBox box = image_box(page);
+  const auto mouse = [&](const char* type, ImagePoint at, int buttons) {
+    json e = box.point(at);
+    e["type"] = type;
+    e["button"] = type == std::string("mouseMoved") && buttons == 0 ? "none" : "left";
+    e["buttons"] = buttons;
+    e["clickCount"] = 1;
+    page.call(std::string("drag the speed slider: ") + type, "Input.dispatchMouseEvent", e);
+  };
+  mouse("mouseMoved", d.press, 0);
+  mouse("mousePressed", d.press, 1);
+  mouse("mouseMoved", d.release, 1);
+  mouse("mouseReleased", d.release, 0);
+}
+
+// The session's latest frame number once its run of `generation` has finished (no frame comes after it
+// until something happens).
+std::string settled_frame(const ViewProcess& view, int generation) {
+  const std::string run = std::to_string(generation);
+  if (!view.finished(generation))
+    throw std::runtime_error("browser test, step 'wait for run " + run + " to finish': not within 30 s (flapsim's /status)");
+  return std::to_string(view.latest_frame());
+}
+
+class Browser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    chromium_ = find_chromium();
+    ASSERT_TRUE(chromium_) << "chromium is not installed: run scripts/setup --tests";
+    ASSERT_GT(view_.port(), 0) << "flapsim view printed: " << view_.url();
+  }
+  std::string url() const { return view_.url().substr(0, view_.url().find('\n')); }
+
+  std::optional<std::filesystem::path> chromium_;
+  ViewProcess view_;
+};
+
+TEST_F(Browser, DraggingASliderRestartsTheRunAndChangesTheFrame) {
+  HeadlessChromium chromium(*chromium_);
+  BrowserPage page(chromium);
+  page.call("open the session's URL", "Page.navigate", {{"url", url()}});
+  page.wait_for("wait for the first frame", "document.getElementById('frame')?.dataset.frame", kRunTimeout);
+  const json before = page.wait_for("wait for the first run's last frame", frame_shown(settled_frame(view_, 1)), kRunTimeout);
+  EXPECT_EQ(before["run"].get<std::string>().rfind("1:", 0), 0u) << before;
+  const std::string before_pixels = screenshot(page, "screenshot the first run's frame");
+
+  const std::optional<SliderDrag> d = view_.speed_drag();
+  ASSERT_TRUE(d) << view_.status().dump();
+  drag(page, *d);
+
+  const json after = page.wait_for("wait for the restarted run's last frame", frame_shown(settled_frame(view_, 2)), kRunTimeout);
+  EXPECT_EQ(after["run"].get<std::string>().rfind("2:", 0), 0u) << after;  // a new run: the drag restarted it
+  EXPECT_GT(after["frame"].get<int>(), before["frame"].get<int>());
+  EXPECT_EQ(view_.status()["settings"]["speed"], kDraggedSpeed);
+  EXPECT_NE(screenshot(page, "screenshot the restarted run's frame"), before_pixels);
+  const std::string status_line = page.evaluate("read the status line", "document.getElementById('status').textContent");
+  EXPECT_NE(status_line.find("run " + after["run"].get<std::string>()), std::string::npos) << status_line;
+  EXPECT_EQ(view_.stop(), 0);
+}
+
+TEST_F(Browser, AWrongTokenGets403AndNoPage) {
+  HeadlessChromium chromium(*chromium_);
+  BrowserPage page(chromium);
+  page.call("watch the tab's network", "Network.enable");
+  std::string wrong = url();
+  wrong.back() = wrong.back() == '0' ? '1' : '0';
+  page.call("open the URL with a wrong token", "Page.navigate", {{"url", wrong}});
+  const json response = chromium.wait_event("wait for the answer to the wrong token", "Network.responseReceived", page.session(),
+                                            [](const json& e) { return e.value("type", "") == "Document"; }, std::chrono::seconds(10));
+  EXPECT_EQ(response["response"]["status"], 403) << response["response"].dump();
+  EXPECT_EQ(page.evaluate("look for the frame", "document.getElementById('frame') === null"), true);
+}
+
+}  // namespace
+}  // namespace flapsim::test_support
