@@ -89,7 +89,7 @@ HeadlessChromium::HeadlessChromium(const fs::path& binary) {
   signal(SIGPIPE, SIG_IGN);  // a browser gone shows as a failed write, not a dead test
   pid_ = fork();
   if (pid_ == 0) {
-    setpgid(0, 0);                   // its own group: its helpers go with it
+    setpgid(0, 0);                     // its own group: its helpers go with it
     prctl(PR_SET_PDEATHSIG, SIGKILL);  // and it goes if the test is killed
     // Above 10 first, so that moving them to 3 and 4 cannot overwrite one with the other.
     const int read_commands = fcntl(commands[0], F_DUPFD_CLOEXEC, 10);
@@ -197,7 +197,8 @@ json HeadlessChromium::call(const std::string& step, const std::string& method, 
 json HeadlessChromium::wait_event(const std::string& step, const std::string& method, const std::string& session,
                                   const std::function<bool(const json&)>& match, Timeout timeout) {
   const auto wanted = [&](const json& e) {
-    return e.value("method", "") == method && e.value("sessionId", "") == session && match(e.value("params", json::object()));
+    return e.value("method", "") == method && e.value("sessionId", "") == session &&
+           match(e.value("params", json::object()));
   };
   for (auto it = events_.begin(); it != events_.end(); ++it)
     if (wanted(*it)) {
@@ -216,9 +217,10 @@ json HeadlessChromium::wait_event(const std::string& step, const std::string& me
 
 BrowserPage::BrowserPage(HeadlessChromium& browser) : browser_(browser) {
   const json target = browser_.call("open a tab", "Target.createTarget", {{"url", "about:blank"}});
-  session_ = browser_.call("attach to the tab", "Target.attachToTarget",
-                           {{"targetId", target.at("targetId")}, {"flatten", true}})
-                 .at("sessionId");
+  session_ =
+      browser_
+          .call("attach to the tab", "Target.attachToTarget", {{"targetId", target.at("targetId")}, {"flatten", true}})
+          .at("sessionId");
 }
 
 json BrowserPage::call(const std::string& step, const std::string& method, const json& params, Timeout timeout) {
@@ -226,8 +228,10 @@ json BrowserPage::call(const std::string& step, const std::string& method, const
 }
 
 json BrowserPage::evaluate(const std::string& step, const std::string& expression) {
-  const json r = call(step, "Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}, {"awaitPromise", true}});
-  if (r.contains("exceptionDetails")) throw step_error(step, "the page's script threw: " + r["exceptionDetails"].dump());
+  const json r =
+      call(step, "Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}, {"awaitPromise", true}});
+  if (r.contains("exceptionDetails"))
+    throw step_error(step, "the page's script threw: " + r["exceptionDetails"].dump());
   return r.at("result").value("value", json());
 }
 

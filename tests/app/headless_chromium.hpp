@@ -31,8 +31,9 @@ class HeadlessChromium {
 
   // Sends `method` (to the page attached as `session`, or to the browser) and returns its result; throws
   // naming `step` on an error answer, a closed pipe or no answer within `timeout`.
-  nlohmann::json call(const std::string& step, const std::string& method, const nlohmann::json& params = nlohmann::json::object(),
-                      const std::string& session = "", Timeout timeout = std::chrono::seconds(10));
+  nlohmann::json call(const std::string& step, const std::string& method,
+                      const nlohmann::json& params = nlohmann::json::object(), const std::string& session = "",
+                      Timeout timeout = std::chrono::seconds(10));
   // The first event `method` of `session` whose params satisfy `match`, received or yet to come.
   nlohmann::json wait_event(const std::string& step, const std::string& method, const std::string& session,
                             const std::function<bool(const nlohmann::json&)>& match, Timeout timeout);
@@ -46,7 +47,7 @@ class HeadlessChromium {
   std::filesystem::path dir_;  // profile/ and chromium.log
   pid_t pid_ = -1;
   int to_browser_ = -1, from_browser_ = -1;
-  std::string received_;             // bytes read after the last complete message
+  std::string received_;               // bytes read after the last complete message
   std::deque<nlohmann::json> events_;  // events not yet waited for
   int next_id_ = 1;
 };
@@ -58,7 +59,8 @@ class BrowserPage {
   explicit BrowserPage(HeadlessChromium& browser);
 
   const std::string& session() const { return session_; }
-  nlohmann::json call(const std::string& step, const std::string& method, const nlohmann::json& params = nlohmann::json::object(),
+  nlohmann::json call(const std::string& step, const std::string& method,
+                      const nlohmann::json& params = nlohmann::json::object(),
                       Timeout timeout = std::chrono::seconds(10));
   // The value of a JavaScript expression (promises awaited); throws naming `step` if it threw.
   nlohmann::json evaluate(const std::string& step, const std::string& expression);

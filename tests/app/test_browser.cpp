@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,8 +25,8 @@ constexpr auto kRunTimeout = std::chrono::seconds(30);
 
 // The page's frame as {frame, run} once the img shows frame `id`, fully loaded; null before.
 std::string frame_shown(const std::string& id) {
-  return "(() => { const img = document.getElementById('frame');"
-         " return img && img.dataset.frame === '" + id + "' && img.complete && img.naturalWidth > 0"
+  const std::string shown = "img.dataset.frame === '" + id + "' && img.complete && img.naturalWidth > 0";
+  return "(() => { const img = document.getElementById('frame'); return img && " + shown +
          " ? { frame: Number(img.dataset.frame), run: img.dataset.run } : null; })()";
 }
 
@@ -52,11 +53,12 @@ std::string screenshot(BrowserPage& page, const std::string& step) {
 void drag(BrowserPage& page, const SliderDrag& d) {
   const ImageBox box = image_box(page);
   const auto mouse = [&](const char* type, ImagePoint at, int buttons) {
+    const bool move = type == std::string("mouseMoved");
     json e = box.point(at);
     e["type"] = type;
-    e["button"] = type == std::string("mouseMoved") && buttons == 0 ? "none" : "left";
+    e["button"] = move && buttons == 0 ? "none" : "left";
     e["buttons"] = buttons;
-    e["clickCount"] = 1;
+    e["clickCount"] = move ? 0 : 1;
     page.call(std::string("drag the speed slider: ") + type, "Input.dispatchMouseEvent", e);
   };
   mouse("mouseMoved", d.press, 0);
@@ -65,26 +67,30 @@ void drag(BrowserPage& page, const SliderDrag& d) {
   mouse("mouseReleased", d.release, 0);
 }
 
-// The session's latest frame number once its run of `generation` has finished (no frame comes after it
-// until something happens).
-std::string settled_frame(const ViewProcess& view, int generation) {
-  const std::string run = std::to_string(generation);
-  if (!view.finished(generation))
-    throw std::runtime_error("browser test, step 'wait for run " + run + " to finish': not within 30 s (flapsim's /status)");
+// The number of the session's latest frame once its /status satisfies `until` and no run is computing
+// (nothing plays, so no frame comes until something happens).
+std::string settled_frame(const ViewProcess& view, const std::string& step,
+                          const std::function<bool(const json&)>& until) {
+  const json s = view.wait_status([&](const json& s) { return s["run"]["state"] == "finished" && until(s); });
+  if (s.is_null()) throw std::runtime_error("browser test, step '" + step + "': not within 30 s (flapsim's /status)");
   return std::to_string(view.latest_frame());
 }
 
+int generation(const json& frame) { return std::stoi(frame["run"].get<std::string>()); }  // "2:finished:..." -> 2
+
+// Chromium found first: without it each test fails with the one line that says what to do.
 class Browser : public ::testing::Test {
  protected:
   void SetUp() override {
     chromium_ = find_chromium();
-    ASSERT_TRUE(chromium_) << "chromium is not installed: run scripts/setup --tests";
-    ASSERT_GT(view_.port(), 0) << "flapsim view printed: " << view_.url();
+    if (!chromium_) GTEST_FAIL() << "chromium is not installed: run scripts/setup --tests";
+    view_.emplace();
+    ASSERT_GT(view_->port(), 0) << "flapsim view printed: " << view_->url();
   }
-  std::string url() const { return view_.url().substr(0, view_.url().find('\n')); }
+  std::string url() const { return view_->url().substr(0, view_->url().find('\n')); }
 
   std::optional<std::filesystem::path> chromium_;
-  ViewProcess view_;
+  std::optional<ViewProcess> view_;
 };
 
 TEST_F(Browser, DraggingASliderRestartsTheRunAndChangesTheFrame) {
@@ -92,22 +98,29 @@ TEST_F(Browser, DraggingASliderRestartsTheRunAndChangesTheFrame) {
   BrowserPage page(chromium);
   page.call("open the session's URL", "Page.navigate", {{"url", url()}});
   page.wait_for("wait for the first frame", "document.getElementById('frame')?.dataset.frame", kRunTimeout);
-  const json before = page.wait_for("wait for the first run's last frame", frame_shown(settled_frame(view_, 1)), kRunTimeout);
-  EXPECT_EQ(before["run"].get<std::string>().rfind("1:", 0), 0u) << before;
+  const std::string first_run = settled_frame(*view_, "wait for the first run to finish",
+                                              [](const json& s) { return s["run"]["generation"] == 1; });
+  const json before = page.wait_for("wait for the first run's last frame", frame_shown(first_run), kRunTimeout);
+  EXPECT_EQ(generation(before), 1) << before;
   const std::string before_pixels = screenshot(page, "screenshot the first run's frame");
 
-  const std::optional<SliderDrag> d = view_.speed_drag();
-  ASSERT_TRUE(d) << view_.status().dump();
+  const std::optional<SliderDrag> d = view_->speed_drag();
+  ASSERT_TRUE(d) << view_->status().dump();
   drag(page, *d);
 
-  const json after = page.wait_for("wait for the restarted run's last frame", frame_shown(settled_frame(view_, 2)), kRunTimeout);
-  EXPECT_EQ(after["run"].get<std::string>().rfind("2:", 0), 0u) << after;  // a new run: the drag restarted it
+  // Pressing moves the slider to the press and dragging moves it on, each a change that restarts the run:
+  // the last run is the one at the dragged speed.
+  const std::string last_run = settled_frame(
+      *view_, "wait for the restarted run at the dragged speed",
+      [](const json& s) { return s["settings"]["speed"] == kDraggedSpeed && s["run"]["generation"] > 1; });
+  const json after = page.wait_for("wait for the restarted run's last frame", frame_shown(last_run), kRunTimeout);
+  EXPECT_GT(generation(after), generation(before)) << after;  // the drag restarted the run
   EXPECT_GT(after["frame"].get<int>(), before["frame"].get<int>());
-  EXPECT_EQ(view_.status()["settings"]["speed"], kDraggedSpeed);
   EXPECT_NE(screenshot(page, "screenshot the restarted run's frame"), before_pixels);
-  const std::string status_line = page.evaluate("read the status line", "document.getElementById('status').textContent");
+  const std::string status_line =
+      page.evaluate("read the status line", "document.getElementById('status').textContent");
   EXPECT_NE(status_line.find("run " + after["run"].get<std::string>()), std::string::npos) << status_line;
-  EXPECT_EQ(view_.stop(), 0);
+  EXPECT_EQ(view_->stop(), 0);
 }
 
 TEST_F(Browser, AWrongTokenGets403AndNoPage) {
@@ -117,8 +130,9 @@ TEST_F(Browser, AWrongTokenGets403AndNoPage) {
   std::string wrong = url();
   wrong.back() = wrong.back() == '0' ? '1' : '0';
   page.call("open the URL with a wrong token", "Page.navigate", {{"url", wrong}});
-  const json response = chromium.wait_event("wait for the answer to the wrong token", "Network.responseReceived", page.session(),
-                                            [](const json& e) { return e.value("type", "") == "Document"; }, std::chrono::seconds(10));
+  const json response = chromium.wait_event(
+      "wait for the answer to the wrong token", "Network.responseReceived", page.session(),
+      [](const json& e) { return e.value("type", "") == "Document"; }, std::chrono::seconds(10));
   EXPECT_EQ(response["response"]["status"], 403) << response["response"].dump();
   EXPECT_EQ(page.evaluate("look for the frame", "document.getElementById('frame') === null"), true);
 }

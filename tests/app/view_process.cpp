@@ -3,6 +3,7 @@
 #include <httplib.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,7 +26,8 @@ std::string read_line(int fd, std::chrono::milliseconds timeout) {
   std::string line;
   char c = 0;
   while (line.empty() || line.back() != '\n') {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd p{fd, POLLIN, 0};
     if (left.count() <= 0 || poll(&p, 1, static_cast<int>(left.count())) <= 0 || read(fd, &c, 1) != 1) break;
     line += c;
@@ -55,6 +57,7 @@ ViewProcess::ViewProcess() {
   if (pipe(out) != 0) return;
   pid_ = fork();
   if (pid_ == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // stops cleanly if the test is killed
     dup2(out[1], STDOUT_FILENO);
     close(out[0]);
     if (chdir(dir_.c_str()) != 0) _exit(127);
@@ -95,13 +98,19 @@ nlohmann::json ViewProcess::status() const {
   return r && r->status == 200 ? nlohmann::json::parse(r->body) : nlohmann::json();
 }
 
-bool ViewProcess::finished(int generation) const {
+nlohmann::json ViewProcess::wait_status(const std::function<bool(const nlohmann::json&)>& until) const {
   for (int k = 0; k < 300; ++k) {
     const nlohmann::json s = status();
-    if (s.contains("run") && s["run"]["generation"] == generation && s["run"]["state"] == "finished") return true;
+    if (s.contains("run") && until(s)) return s;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  return false;
+  return nullptr;
+}
+
+bool ViewProcess::finished(int generation) const {
+  return !wait_status([&](const nlohmann::json& s) {
+            return s["run"]["generation"] == generation && s["run"]["state"] == "finished";
+          }).is_null();
 }
 
 std::uint64_t ViewProcess::latest_frame() const {

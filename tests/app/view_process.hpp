@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -44,6 +45,8 @@ class ViewProcess {
   httplib::Client client() const;  // 10 s read timeout
   std::string with_token(const std::string& path) const;
   nlohmann::json status() const;  // GET /status, or null
+  // Waits up to 30 s for a /status that satisfies `until`; it, or null.
+  nlohmann::json wait_status(const std::function<bool(const nlohmann::json&)>& until) const;
   // Waits until the session's run of `generation` has finished; false after 30 s.
   bool finished(int generation) const;
   // The middle of the panel widget `label` (e.g. "speed (m/s)") from /status's layout.
