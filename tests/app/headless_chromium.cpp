@@ -23,18 +23,14 @@ using Clock = std::chrono::steady_clock;
 namespace flapsim::test_support {
 namespace {
 
-std::runtime_error step_error(const std::string& step, const std::string& what) {
-  return std::runtime_error("browser test, step '" + step + "': " + what);
-}
-
 std::string seconds(Timeout t) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f s", t.count() / 1000.0);
   return text;
 }
 
-// The flags the brief of issue 7 names: headless, no sandbox (root in a container), no GPU, and no
-// background traffic (a closed network refuses it, and a test must not wait on it).
+// Headless, no sandbox (root in a container), no GPU, no proxy, and no background traffic at start (a
+// closed network refuses those connections, and a test must not wait on them).
 std::vector<std::string> chromium_arguments(const fs::path& binary, const fs::path& profile) {
   return {binary.string(),
           "--headless",
@@ -61,6 +57,10 @@ std::string last_line(const fs::path& file) {
 
 }  // namespace
 
+std::runtime_error step_failure(const std::string& step, const std::string& what) {
+  return std::runtime_error("browser test, step '" + step + "': " + what);
+}
+
 std::optional<fs::path> find_chromium() {
   const char* path = std::getenv("PATH");
   std::string dirs = path ? path : "";
@@ -83,7 +83,10 @@ HeadlessChromium::HeadlessChromium(const fs::path& binary) {
   argv.push_back(nullptr);
 
   int commands[2], answers[2];  // [read end, write end]
-  if (pipe2(commands, O_CLOEXEC) != 0 || pipe2(answers, O_CLOEXEC) != 0) throw step_error("start chromium", "no pipe");
+  if (pipe2(commands, O_CLOEXEC) != 0 || pipe2(answers, O_CLOEXEC) != 0) {
+    shut_down();
+    throw step_failure("start chromium", "no pipe");
+  }
   const int log = open((dir_ / "chromium.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   const int null = open("/dev/null", O_RDONLY | O_CLOEXEC);
   signal(SIGPIPE, SIG_IGN);  // a browser gone shows as a failed write, not a dead test
@@ -102,6 +105,7 @@ HeadlessChromium::HeadlessChromium(const fs::path& binary) {
     execv(argv[0], argv.data());
     _exit(127);
   }
+  if (pid_ > 0) setpgid(pid_, pid_);  // as the child does: a kill of the group cannot come before it exists
   close(commands[0]);
   close(answers[1]);
   close(log);
@@ -109,7 +113,7 @@ HeadlessChromium::HeadlessChromium(const fs::path& binary) {
   to_browser_ = commands[1];
   from_browser_ = answers[0];
   try {
-    if (pid_ < 0) throw step_error("start chromium", "fork failed");
+    if (pid_ < 0) throw step_failure("start chromium", "fork failed");
     call("start chromium", "Browser.getVersion", json::object(), "", std::chrono::seconds(30));
   } catch (...) {
     shut_down();
@@ -145,7 +149,7 @@ void HeadlessChromium::shut_down() {
 
 std::runtime_error HeadlessChromium::failure(const std::string& step, const std::string& what) const {
   const std::string log = last_line(dir_ / "chromium.log");
-  return step_error(step, what + (log.empty() ? "" : " (chromium's log ends: " + log + ")"));
+  return step_failure(step, what + (log.empty() ? "" : " (chromium's log ends: " + log + ")"));
 }
 
 json HeadlessChromium::read_message(const std::string& step, Clock::time_point deadline, Timeout timeout) {
@@ -231,7 +235,7 @@ json BrowserPage::evaluate(const std::string& step, const std::string& expressio
   const json r =
       call(step, "Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}, {"awaitPromise", true}});
   if (r.contains("exceptionDetails"))
-    throw step_error(step, "the page's script threw: " + r["exceptionDetails"].dump());
+    throw step_failure(step, "the page's script threw: " + r["exceptionDetails"].dump());
   return r.at("result").value("value", json());
 }
 
@@ -240,7 +244,7 @@ json BrowserPage::wait_for(const std::string& step, const std::string& expressio
   for (;;) {
     json value = evaluate(step, expression);
     if (!value.is_null() && value != false) return value;
-    if (Clock::now() > deadline) throw step_error(step, "not within " + seconds(timeout) + ": " + expression);
+    if (Clock::now() > deadline) throw step_failure(step, "not within " + seconds(timeout) + ": " + expression);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }

@@ -1,7 +1,8 @@
 // Debian's chromium, headless, driven over the Chrome DevTools Protocol on --remote-debugging-pipe: JSON
 // messages separated by NUL, written to its fd 3 and read from its fd 4 (no WebSocket, nothing downloaded).
 // Every call has a deadline; whatever goes wrong throws std::runtime_error naming the step. The browser gets a
-// fresh profile directory and its own process group, and both go when the object does, however the test ends.
+// fresh profile directory and its own process group; both go when the object does, and the browser also goes
+// when the test process is killed.
 #pragma once
 
 #include <sys/types.h>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +20,9 @@
 namespace flapsim::test_support {
 
 using Timeout = std::chrono::milliseconds;
+
+// What a failed step throws: "browser test, step '<step>': <what>".
+std::runtime_error step_failure(const std::string& step, const std::string& what);
 
 // `chromium` on PATH, or nullopt.
 std::optional<std::filesystem::path> find_chromium();

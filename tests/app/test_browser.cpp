@@ -8,7 +8,6 @@
 #include <chrono>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -72,7 +71,7 @@ void drag(BrowserPage& page, const SliderDrag& d) {
 std::string settled_frame(const ViewProcess& view, const std::string& step,
                           const std::function<bool(const json&)>& until) {
   const json s = view.wait_status([&](const json& s) { return s["run"]["state"] == "finished" && until(s); });
-  if (s.is_null()) throw std::runtime_error("browser test, step '" + step + "': not within 30 s (flapsim's /status)");
+  if (s.is_null()) throw step_failure(step, "not within 30 s (flapsim's /status)");
   return std::to_string(view.latest_frame());
 }
 
