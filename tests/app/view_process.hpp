@@ -49,8 +49,8 @@ class ViewProcess {
   nlohmann::json wait_status(const std::function<bool(const nlohmann::json&)>& until) const;
   // Waits until the session's run of `generation` has finished; false after 30 s.
   bool finished(int generation) const;
-  // The middle of the panel widget `label` (e.g. "speed (m/s)") from /status's layout.
   std::uint64_t latest_frame() const;  // the number of the session's latest frame (GET /frame?after=0), 0: none
+  // The middle of the panel widget `label` (e.g. "speed (m/s)") from /status's layout.
   std::optional<ImagePoint> widget_centre(const std::string& label) const;
   std::optional<SliderDrag> speed_drag() const;
   // SIGTERM, then SIGKILL after 10 s; the exit status, or -1 when it did not exit by itself.
