@@ -117,13 +117,16 @@ nlohmann::json status_json(const render::ViewSession& session) {
 }
 
 // The session's loop, on the thread that owns the GL context: take the events, draw, publish. Idle (no
-// events, nothing animating) it waits for events rather than drawing.
+// events, nothing animating, the latest frame showing the run as it is) it waits for events rather than
+// drawing; a run that ends just after a frame still gets the frame (and status) that says so.
 void session_loop(render::ViewSession& session, ui::EventQueue& events, FrameExchange& frames, std::mutex& status_mutex,
                   std::string& status, const std::atomic<bool>& stopping) {
   auto last = std::chrono::steady_clock::now();
   bool first = true;
+  std::string shown_run;  // the run as the latest frame shows it
   while (!stopping) {
-    const bool animating = session.animating();
+    const std::string run = run_label(session.runs().progress());  // before drawing: the frame is at least this new
+    const bool animating = session.animating() || run != shown_run;
     std::vector<ui::InputEvent> batch = events.take(animating ? std::chrono::milliseconds(0) : std::chrono::milliseconds(200));
     if (stopping) break;
     if (batch.empty() && !animating && !first) continue;
@@ -133,7 +136,8 @@ void session_loop(render::ViewSession& session, ui::EventQueue& events, FrameExc
     const render::Image image = session.frame(batch, first ? 0.0 : wall);
     first = false;
     const std::vector<std::uint8_t> jpeg = render::encode_jpeg(image, kJpegQuality);
-    frames.publish(std::string(jpeg.begin(), jpeg.end()), run_label(session.runs().progress()));
+    frames.publish(std::string(jpeg.begin(), jpeg.end()), run);
+    shown_run = run;
     {
       std::lock_guard lock(status_mutex);
       status = status_json(session).dump();

@@ -7,6 +7,9 @@
   const status = document.getElementById("status");
   const q = (path, extra) => path + "?token=" + encodeURIComponent(token) + (extra || "");
   let frameId = 0, pending = [], sending = false;
+  // The frame's size in image pixels, kept from the last frame that loaded: while the next one loads the
+  // img's naturalWidth can be 0, which would put every event at (0, 0).
+  let frameWidth = 0, frameHeight = 0;
 
   async function poll() {
     for (;;) {
@@ -15,7 +18,11 @@
         if (r.status === 200) {
           frameId = Number(r.headers.get("X-Frame"));
           const url = URL.createObjectURL(await r.blob());
-          img.onload = () => URL.revokeObjectURL(url);
+          img.onload = () => {
+            frameWidth = img.naturalWidth;
+            frameHeight = img.naturalHeight;
+            URL.revokeObjectURL(url);
+          };
           img.src = url;
           img.dataset.frame = String(frameId);
           img.dataset.run = r.headers.get("X-Run") || "";
@@ -46,6 +53,7 @@
   }
 
   function send(event) {
+    if (frameWidth === 0) return;  // no frame yet: nothing to point at
     // Only the latest of consecutive moves matters.
     const last = pending[pending.length - 1];
     if (event.type === "move" && last && last.type === "move") pending[pending.length - 1] = event;
@@ -55,8 +63,8 @@
 
   function at(e) {
     const box = img.getBoundingClientRect();
-    return { x: (e.clientX - box.left) * img.naturalWidth / box.width,
-             y: (e.clientY - box.top) * img.naturalHeight / box.height };
+    return { x: (e.clientX - box.left) * frameWidth / box.width,
+             y: (e.clientY - box.top) * frameHeight / box.height };
   }
 
   img.addEventListener("pointermove", e => send({ type: "move", ...at(e) }));

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -66,13 +67,23 @@ void drag(BrowserPage& page, const SliderDrag& d) {
   mouse("mouseReleased", d.release, 0);
 }
 
-// The number of the session's latest frame once its /status satisfies `until` and no run is computing
-// (nothing plays, so no frame comes until something happens).
+// The number of the session's last frame of a finished run whose /status satisfies `until`: the frame whose
+// run label says finished (drawn after the run ended; nothing plays, so none comes after it).
 std::string settled_frame(const ViewProcess& view, const std::string& step,
                           const std::function<bool(const json&)>& until) {
   const json s = view.wait_status([&](const json& s) { return s["run"]["state"] == "finished" && until(s); });
-  if (s.is_null()) throw step_failure(step, "not within 30 s (flapsim's /status)");
-  return std::to_string(view.latest_frame());
+  if (s.is_null()) {
+    const json last = view.status();
+    throw step_failure(step, "not within 30 s; flapsim's /status: run " + last["run"].dump() + ", settings " +
+                                 last["settings"].dump());
+  }
+  const std::string finished = std::to_string(s["run"]["generation"].get<int>()) + ":finished:";
+  for (int k = 0; k < 100; ++k) {
+    const ViewProcess::Frame f = view.latest_frame();
+    if (f.run.rfind(finished, 0) == 0) return std::to_string(f.id);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  throw step_failure(step, "no frame of the finished run within 10 s (latest: " + view.latest_frame().run + ")");
 }
 
 int generation(const json& frame) { return std::stoi(frame["run"].get<std::string>()); }  // "2:finished:..." -> 2
@@ -100,7 +111,7 @@ TEST_F(Browser, DraggingASliderRestartsTheRunAndChangesTheFrame) {
   const std::string first_run = settled_frame(*view_, "wait for the first run to finish",
                                               [](const json& s) { return s["run"]["generation"] == 1; });
   const json before = page.wait_for("wait for the first run's last frame", frame_shown(first_run), kRunTimeout);
-  EXPECT_EQ(generation(before), 1) << before;
+  EXPECT_EQ(before["run"].get<std::string>().rfind("1:finished:", 0), 0u) << before;
   const std::string before_pixels = screenshot(page, "screenshot the first run's frame");
 
   const std::optional<SliderDrag> d = view_->speed_drag();

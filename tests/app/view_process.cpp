@@ -113,9 +113,10 @@ bool ViewProcess::finished(int generation) const {
           }).is_null();
 }
 
-std::uint64_t ViewProcess::latest_frame() const {
+ViewProcess::Frame ViewProcess::latest_frame() const {
   auto r = client().Get(with_token("/frame?after=0").c_str());
-  return r && r->status == 200 ? std::stoull(r->get_header_value("X-Frame")) : 0;
+  if (!r || r->status != 200) return {};
+  return {std::stoull(r->get_header_value("X-Frame")), r->get_header_value("X-Run")};
 }
 
 std::optional<ImagePoint> ViewProcess::widget_centre(const std::string& label) const {

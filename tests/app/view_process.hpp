@@ -49,7 +49,12 @@ class ViewProcess {
   nlohmann::json wait_status(const std::function<bool(const nlohmann::json&)>& until) const;
   // Waits until the session's run of `generation` has finished; false after 30 s.
   bool finished(int generation) const;
-  std::uint64_t latest_frame() const;  // the number of the session's latest frame (GET /frame?after=0), 0: none
+  // The session's latest frame (GET /frame?after=0): its number (0: none) and run label (X-Run).
+  struct Frame {
+    std::uint64_t id = 0;
+    std::string run;  // "<generation>:<state>:<steps done>/<steps>"
+  };
+  Frame latest_frame() const;
   // The middle of the panel widget `label` (e.g. "speed (m/s)") from /status's layout.
   std::optional<ImagePoint> widget_centre(const std::string& label) const;
   std::optional<SliderDrag> speed_drag() const;
