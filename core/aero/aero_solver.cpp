@@ -31,6 +31,15 @@ T panel_blend(const std::vector<T>& f, const Lattice& l, int i, int j, double u)
 
 }  // namespace
 
+const char* wake_model_name(WakeModel model) {
+  switch (model) {
+    case WakeModel::none: return "none";
+    case WakeModel::prescribed: return "prescribed";
+    case WakeModel::free: return "free";
+  }
+  return "?";
+}
+
 Vec3 Freestream::velocity() const {
   return speed * Vec3(std::cos(alpha) * std::cos(beta), -std::sin(beta), std::sin(alpha) * std::cos(beta));
 }
@@ -660,6 +669,7 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
     o.n_span = s.n_span;
     o.wake_rows = s.wake_rows;
     const Mat3 M = image ? kMirror : Mat3::Identity();
+    o.placement = {M * ws.pose.T_ia, M * ws.pose.origin};
     o.corners.resize(ws.lattice.corners.size());
     for (std::size_t n = 0; n < o.corners.size(); ++n) o.corners[n] = M * ws.lattice.corners[n];
     o.circulation = ws.circulation;

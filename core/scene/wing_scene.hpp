@@ -1,7 +1,8 @@
 // The flapping wings and their wake at one step, as the frames of `flapsim render` and the paper's Fig. 5
-// draw them: each wing's surface coloured by a field per panel, its panel wireframe, the shed wake lattice
-// as lines (and optionally translucent quads) coloured by wake circulation, axes, the freestream arrow,
-// a slim body at the wing root, a colour bar and a panel.
+// draw them: each wing's surface coloured by a field per panel, its panel wireframe, its veins and
+// structural nodes (with a structure model), the shed wake lattice as lines (and optionally translucent
+// quads) coloured by wake circulation, axes, the freestream arrow, a slim body at the wing root, a colour
+// bar and a panel.
 //
 // An animation keeps its colour ranges and its camera for every frame (WingSceneScales, from all of
 // them), so colours mean the same throughout and the view does not jump.
@@ -15,27 +16,9 @@
 #include "core/aero/snapshot.hpp"
 #include "core/scene/colour_map.hpp"
 #include "core/scene/scene.hpp"
+#include "core/scene/view_spec.hpp"
 
 namespace flapsim::scene {
-
-enum class WingField { DeltaCp, Circulation, Deflection, None };
-
-// "delta_cp", "circulation", "deflection", "none"; parse throws InputError "<what>: ..." listing them.
-const std::vector<std::string>& wing_field_names();
-WingField parse_wing_field(const std::string& name, const std::string& what);
-
-// Where the camera looks from, about the centre of what it frames: azimuth 0 is from ahead (-x, the way
-// the moth faces), positive towards the right wing (+y); elevation positive from above (+z).
-struct CameraOrbit {
-  double azimuth = 0;    // rad
-  double elevation = 0;  // rad
-  double distance = 1;   // multiple of the distance at which the framed bounds just fill the view
-};
-
-// "iso" (the default: ahead, right and above), "front_underside" (Fig. 5: ahead and below, looking at
-// the wake), "top", "side" (from the right), "front". Throws InputError "<what>: ..." listing them.
-const std::vector<std::string>& camera_preset_names();
-CameraOrbit camera_preset(const std::string& name, const std::string& what);
 
 // What a wing scene draws, Box2D-style: a definition with defaults.
 struct WingSceneOptions {
@@ -43,10 +26,12 @@ struct WingSceneOptions {
   bool wake_lines = true;
   bool wake_quads = false;  // translucent, one per wake ring
   bool wireframe = true;    // panel edges
+  bool veins = true;        // the structure's beam elements, on a wing that has a structure
+  bool nodes = true;        // the structure's nodes, likewise
   bool axes = true;
   bool freestream_arrow = true;
   bool body = true;
-  CameraOrbit camera = {40.0 * M_PI / 180.0, 25.0 * M_PI / 180.0, 1.0};  // = camera_preset("iso")
+  CameraOrbit camera;  // = camera_preset("iso")
   int width_px = 1280, height_px = 720;  // the image's size: the view's aspect, the plot strip's height
   Vec3 freestream{1, 0, 0};               // V_inf in {i}, m/s: the arrow's direction and label
   std::optional<Panel> panel;             // title, rows and plot from the caller; a "time (step)" row added
@@ -95,9 +80,15 @@ class WingSceneScaler {
 std::vector<double> field_values(const WingSnapshot& wing, WingField field);
 std::string field_title(WingField field);  // the colour bar's title, with the unit
 
+// A wing's structural nodes in {i}: each node at rest plus its displacement, placed as the lattice is
+// (WingSnapshot::placement); empty without a structure. Throws std::invalid_argument when the
+// displacement is neither empty nor one per node.
+std::vector<Vec3> structure_nodes(const WingSnapshot& wing);
+
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
-// (wake_rows+1) n_span + wake_rows (n_span+1) wake segments (each coloured by the mean circulation of the
-// one or two rings it bounds) and 2 wake_rows n_span wake triangles; then the body, axes and arrow.
+// with a structure one segment per vein and one point per node, (wake_rows+1) n_span + wake_rows (n_span+1)
+// wake segments (each coloured by the mean circulation of the one or two rings it bounds) and
+// 2 wake_rows n_span wake triangles; then the body, axes and arrow.
 Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales);
 
 }  // namespace flapsim::scene
