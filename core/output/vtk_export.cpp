@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/aero/structure_positions.hpp"
 #include "core/common/errors.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/snapshot_file.hpp"
@@ -91,6 +92,32 @@ PolyData structure_mesh(const WingModel& model) {
   return data;
 }
 
+PolyData wing_structures(const AeroSnapshot& snapshot) {
+  PolyData data;
+  VtpArray displacement{"displacement", 3}, wing{"wing", 1, true};
+  std::vector<double> line_wing;  // VTK's cell order: every vertex, then every line
+  for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
+    const WingSnapshot& w = snapshot.wings[k];
+    const std::vector<Vec3> at = structure_positions(w);
+    if (at.empty()) continue;
+    const int first = static_cast<int>(data.points.size());
+    for (std::size_t n = 0; n < at.size(); ++n) {
+      data.points.push_back(at[n]);
+      data.verts.push_back(first + static_cast<int>(n));
+      const Vec3 d = w.node_displacement.empty() ? Vec3::Zero() : w.node_displacement[n];
+      displacement.values.insert(displacement.values.end(), {d.x(), d.y(), d.z()});
+    }
+    wing.values.insert(wing.values.end(), at.size(), double(k));
+    for (const auto& [a, b] : w.structure->veins) data.lines.push_back({first + a, first + b});
+    line_wing.insert(line_wing.end(), w.structure->veins.size(), double(k));
+  }
+  if (data.points.empty()) return data;
+  append(wing.values, line_wing);
+  data.point_data = {std::move(displacement)};
+  data.cell_data = {std::move(wing)};
+  return data;
+}
+
 int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& out) {
   const SnapshotReader reader(snapshots_bin);
   if (reader.frames() == 0) throw InputError(snapshots_bin.string(), 0, "holds no complete frame to export");
@@ -102,6 +129,10 @@ int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& o
     write_vtp(wake_lattices(snapshot), out.file("vtk/wake_" + number + ".vtp"));
     entries.push_back({snapshot.time, 0, "frame_" + number + ".vtp"});
     entries.push_back({snapshot.time, 1, "wake_" + number + ".vtp"});
+    if (const PolyData veins = wing_structures(snapshot); !veins.points.empty()) {
+      write_vtp(veins, out.file("vtk/veins_" + number + ".vtp"));
+      entries.push_back({snapshot.time, 2, "veins_" + number + ".vtp"});
+    }
   }
   write_pvd(entries, out.file("vtk/run.pvd"));
   return static_cast<int>(reader.frames());

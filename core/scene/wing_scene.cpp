@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/aero/structure_positions.hpp"
 #include "core/common/errors.hpp"
 
 namespace flapsim::scene {
@@ -102,7 +103,7 @@ void add_wing(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& op
 }
 
 void add_structure(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& options) {
-  const std::vector<Vec3> at = structure_nodes(wing);
+  const std::vector<Vec3> at = structure_positions(wing);
   if (at.empty()) return;
   if (options.veins)
     for (const auto& [a, b] : wing.structure->veins) scene.segments.push_back({at[a], at[b], style::vein, style::vein_px});
@@ -245,18 +246,6 @@ std::vector<double> field_values(const WingSnapshot& wing, WingField field) {
     case WingField::None: return {};
   }
   return {};
-}
-
-std::vector<Vec3> structure_nodes(const WingSnapshot& wing) {
-  if (!wing.structure) return {};
-  const std::vector<Vec3>& rest = wing.structure->nodes;
-  const std::vector<Vec3>& d = wing.node_displacement;
-  if (!d.empty() && d.size() != rest.size())
-    throw std::invalid_argument("structure_nodes: " + std::to_string(d.size()) + " displacements for " +
-                                std::to_string(rest.size()) + " nodes");
-  std::vector<Vec3> at(rest.size());
-  for (std::size_t n = 0; n < rest.size(); ++n) at[n] = wing.placement.to_inertial(d.empty() ? rest[n] : Vec3(rest[n] + d[n]));
-  return at;
 }
 
 std::string field_title(WingField field) {

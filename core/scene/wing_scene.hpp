@@ -80,11 +80,6 @@ class WingSceneScaler {
 std::vector<double> field_values(const WingSnapshot& wing, WingField field);
 std::string field_title(WingField field);  // the colour bar's title, with the unit
 
-// A wing's structural nodes in {i}: each node at rest plus its displacement, placed as the lattice is
-// (WingSnapshot::placement); empty without a structure. Throws std::invalid_argument when the
-// displacement is neither empty nor one per node.
-std::vector<Vec3> structure_nodes(const WingSnapshot& wing);
-
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
 // with a structure one segment per vein and one point per node, (wake_rows+1) n_span + wake_rows (n_span+1)
 // wake segments (each coloured by the mean circulation of the one or two rings it bounds) and

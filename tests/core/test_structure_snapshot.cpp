@@ -9,7 +9,7 @@
 #include "core/case/case_run.hpp"
 #include "core/case/structure_snapshot.hpp"
 #include "core/io/staged_output.hpp"
-#include "core/scene/wing_scene.hpp"
+#include "core/aero/structure_positions.hpp"
 #include "tests/core/test_case_files.hpp"
 #include "tests/support/coarse_moth_case.hpp"
 
@@ -66,7 +66,7 @@ TEST(StructureSnapshot, NodesOnTheLatticeLandOnItsCorners) {
       w.structure = on_corners;
       w.node_displacement = prescribed_displacement(*on_corners, *model.motion, snapshot.time);
       ASSERT_FALSE(w.node_displacement.empty());  // the case twists the wing
-      const std::vector<Vec3> at = scene::structure_nodes(w);
+      const std::vector<Vec3> at = structure_positions(w);
       for (std::size_t n = 0; n < at.size(); ++n) EXPECT_LT((at[n] - w.corners[n]).norm(), 1e-15) << "step " << k;
     }
   }

@@ -167,6 +167,32 @@ TEST(VtkExport, StructureHoldsNodesBeamsAndSkin) {
   EXPECT_EQ(data_array(xml, "Polys", "offsets").back(), 4 * C::quads + 3 * C::triangles);
 }
 
+// The veins file: the nodes where the scene draws them (rest + displacement, placed in {i}), the veins as
+// lines between them, the displacement as point data; a wing without a structure adds nothing.
+TEST(VtkExport, WingStructuresAreDeflectedNodesAndVeins) {
+  AeroSnapshot s = flat_pair();
+  EXPECT_TRUE(wing_structures(s).points.empty());
+  auto structure = std::make_shared<WingStructure>();
+  structure->nodes = {Vec3(0, 0, 0), Vec3(0.1, 0.2, 0), Vec3(0.05, 0.4, 0)};
+  structure->veins = {{0, 1}, {1, 2}};
+  s.wings[0].structure = structure;
+  s.wings[0].placement.origin = Vec3(1, 0, 0);
+  s.wings[0].node_displacement = {Vec3(0, 0, 0), Vec3(0, 0, 0.01), Vec3(0.001, 0, 0.02)};
+  testing::ScratchDir dir;
+  write_vtp(wing_structures(s), dir.path() / "veins.vtp");
+  const std::string xml = read_text(dir.path() / "veins.vtp");
+  EXPECT_EQ(piece_count(xml, "NumberOfPoints"), 3);
+  EXPECT_EQ(piece_count(xml, "NumberOfVerts"), 3);
+  EXPECT_EQ(piece_count(xml, "NumberOfLines"), 2);
+  const std::vector<double> points = data_array(xml, "Points", "");
+  const std::vector<double> expected = {1, 0, 0, 1.1, 0.2, 0.01, 1.051, 0.4, 0.02};
+  ASSERT_EQ(points.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(points[k], expected[k], 1e-12) << k;
+  EXPECT_EQ(data_array(xml, "PointData", "displacement"), (std::vector<double>{0, 0, 0, 0, 0, 0.01, 0.001, 0, 0.02}));
+  EXPECT_EQ(data_array(xml, "Lines", "connectivity"), (std::vector<double>{0, 1, 1, 2}));
+  EXPECT_EQ(data_array(xml, "CellData", "wing"), (std::vector<double>(5, 0.0)));
+}
+
 TEST(VtkExport, ArraysOfTheWrongLengthAreRefused) {
   AeroSnapshot s = flat_pair();
   s.wings[1].delta_cp.pop_back();
@@ -217,6 +243,7 @@ TEST(VtkExport, ARunBecomesAFramePerStepAndATimeIndex) {
     if ((*it)[2] == "0") times.push_back(std::stod((*it)[1]));
   }
   EXPECT_EQ(entries, 10);
+  EXPECT_FALSE(fs::exists(run_dir / "vtk" / "veins_00000.vtp"));  // the case has no structure
   ASSERT_EQ(times.size(), 5u);
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(times[k], 0.002 * k, 1e-15);  // t = step dt
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/common/errors.hpp"
+#include "core/aero/structure_positions.hpp"
 #include "core/scene/wing_scene.hpp"
 
 using namespace flapsim;
@@ -310,11 +311,11 @@ TEST(WingScene, FreeWingsNodesMoveByTheirDisplacementAfterTheRootTransform) {
   EXPECT_EQ(b.points[0].position, a.points[0].position);  // a node without displacement stays
   // The image moves by the mirrored displacement: its placement has the reflection.
   EXPECT_LT((b.points[5].position - a.points[5].position - Vec3(1, -1, 1).asDiagonal() * (R * d)).norm(), 1e-15);
-  EXPECT_EQ(structure_nodes(bent.wings[0])[2], b.points[2].position);
+  EXPECT_EQ(structure_positions(bent.wings[0])[2], b.points[2].position);
 
   bent.wings[0].node_displacement.pop_back();
-  EXPECT_THROW(structure_nodes(bent.wings[0]), std::invalid_argument);
-  EXPECT_TRUE(structure_nodes(two_wing_snapshot().wings[0]).empty());
+  EXPECT_THROW(structure_positions(bent.wings[0]), std::invalid_argument);
+  EXPECT_TRUE(structure_positions(two_wing_snapshot().wings[0]).empty());
 }
 
 TEST(WingScene, LegendNamesVeinsAndNodesWhenDrawn) {
