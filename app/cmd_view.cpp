@@ -361,7 +361,7 @@ void register_view_command(CLI::App& app, Action& action) {
   cmd->add_option("--gl", request.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();
   cmd->add_option("-o,--output", request.output_dir, "Where saved frames, sequences and a script's frames go")
       ->capture_default_str();
-  cmd->add_option("--script", request.script, "Replay this demo script (JSON) headless into OUTPUT/frames/");
+  cmd->add_option("--script", request.script, "Replay this demo script (JSON, or TOML if named *.toml) headless into OUTPUT/frames/");
   cmd->add_flag("--video", request.video, "With --script: also OUTPUT/<script name>.mp4 (H.264 at the script's fps)");
   cmd->add_option("--bench-latency", request.bench_latency, "Time N input events to their updated frames, print medians");
   cmd->callback([&action] { action = [] { return run_view(request); }; });

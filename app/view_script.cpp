@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/case/toml_section.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/staged_output.hpp"
 
@@ -75,6 +76,12 @@ DemoScript parse_demo_script(const std::string& text, const std::filesystem::pat
 }
 
 DemoScript load_demo_script(const std::filesystem::path& file) {
+  if (file.extension() == ".toml") {
+    // The same keys as TOML (actions as [[actions]] tables): read as a table, checked as its JSON form.
+    std::ostringstream json;
+    json << toml::json_formatter{parse_toml_file(file.string())};
+    return parse_demo_script(json.str(), file);
+  }
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), 0, "cannot read the demo script");
   std::stringstream text;

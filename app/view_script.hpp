@@ -9,6 +9,8 @@
 //       {"at_s": 3, "set": {"wake": "free"}, "caption": "Free wake"}
 //     ]
 //   }
+// A file named *.toml holds the same keys in TOML: fps, duration_s, case at the top, then one
+// [[actions]] table per action with at_s, caption and a [actions.set] table.
 // "set" takes the keys of ui::apply_settings (core/ui/ui_state.hpp). A setting that changes the case
 // re-runs it, and the demo waits for the run: every frame shows a finished run, so a demo gives the same
 // frames every time.
@@ -40,8 +42,8 @@ struct DemoScript {
   int frame_count() const;  // frames at t = k / fps, k = 0 .. while t < duration_s
 };
 
-// Throws InputError "<file>: <key>: <what was expected>" for a script that is not as above (the settings'
-// keys are checked when they are applied).
+// Throws InputError "<file>: <key>: <what was expected>" (a TOML syntax error: "<file>:<line>: ...") for a
+// script that is not as above (the settings' keys are checked when they are applied).
 DemoScript load_demo_script(const std::filesystem::path& file);
 DemoScript parse_demo_script(const std::string& text, const std::filesystem::path& file);
 

@@ -82,4 +82,25 @@ TEST_F(ViewDemo, VideoBesideTheFrames) {
   expect_refused("view --video -o none", "flapsim: error: --video: only with --script", 3);
 }
 
+// A TOML script is the same demo as its JSON form: the same frames, byte for byte; its syntax errors name
+// the line.
+TEST_F(ViewDemo, TomlScriptsAreTheSameDemo) {
+  const std::string nowake = (kDemos / ".." / "cases" / "manduca_nowake.toml").string();
+  std::ofstream(dir() / "demo.json") << R"({"case": ")" << nowake << R"(", "fps": 10, "duration_s": 0.3, "actions": [)"
+                                     << R"({"at_s": 0, "set": {"playing": true}, "caption": "Playing"},)"
+                                     << R"({"at_s": 0.2, "set": {"field": "circulation", "zoom": 1.5}}]})";
+  std::ofstream(dir() / "demo.toml") << "case = \"" << nowake << "\"\nfps = 10\nduration_s = 0.3\n"
+                                     << "[[actions]]\nat_s = 0\ncaption = \"Playing\"\n[actions.set]\nplaying = true\n"
+                                     << "[[actions]]\nat_s = 0.2\n[actions.set]\nfield = \"circulation\"\nzoom = 1.5\n";
+  ASSERT_EQ(flapsim("view --script demo.json --size 160x90 --gl osmesa -o from_json").status, 0);
+  const Run r = flapsim("view --script demo.toml --size 160x90 --gl osmesa -o from_toml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(frames_in(dir() / "from_toml/frames"), 3);
+  for (const char* frame : {"frame_00000.png", "frame_00002.png"})
+    EXPECT_EQ(contents(dir() / "from_toml/frames" / frame), contents(dir() / "from_json/frames" / frame)) << frame;
+
+  std::ofstream(dir() / "bad.toml") << "fps = 10\nduration_s = = 1\n";
+  expect_refused("view --script bad.toml --size 160x90 --gl osmesa -o bad", "flapsim: error: bad.toml:2:", 5);
+}
+
 }  // namespace
