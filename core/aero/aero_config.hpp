@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,23 @@ enum class WakeModel {
   free,        // wake nodes move with the local velocity: freestream + bound and wake vorticity (roll-up)
 };
 const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free": the case file's words
+
+// How the wings' forces are computed (docs/aero.md, Loads).
+enum class LoadsModel {
+  pressure,  // the paper's: unsteady Bernoulli pressure jump times area along each panel's normal (no suction)
+  vortex,    // Kutta-Joukowski force on every bound segment plus the unsteady term: carries the leading-edge
+             // suction and the induced drag
+};
+const char* loads_model_name(LoadsModel model);  // "pressure", "vortex": the case file's words
+
+// What the leading edge does with its suction, the in-plane Kutta-Joukowski force of each chordwise strip.
+enum class LeadingEdge {
+  attached,  // full suction (attached flow around the edge)
+  none,      // no suction: the force stays normal to the panels
+  polhamus,  // the suction turned normal to the surface: the vortex lift of a separated leading edge
+             // (Polhamus 1966, NASA TN D-3767)
+};
+const char* leading_edge_name(LeadingEdge edge);  // "attached", "none", "polhamus"
 
 // Air velocity far from the wings in {i} (CONVENTIONS.md): U (cos a cos b, -sin b, sin a cos b).
 struct Freestream {
@@ -51,11 +69,12 @@ struct AeroConfig {
                                 // smallest default_core_radius() of the wings
   double wake_core_radius = 0;  // of the older wake rows, m; 0: the smallest default_wake_core_radius() of
                                 // the wings, never below core_radius
-  double reference_speed = 0;   // U_ref for Delta Cp, coefficients and the shedding distance; 0: |V_inf|
+  double reference_speed = 0;   // U_ref for Delta Cp, coefficients, the shedding distance and the blow-up
+                                // check; 0: |V_inf|. Needed in hover (no freestream): mean_tip_speed()
   double reference_area = 0;    // S for coefficients, m^2; 0: planform area of all wings and images
   double blowup_speed_ratio = 100;  // induced speed above this times U_ref at a wake node: NumericalError
-  bool vortex_force = false;    // also the Kutta-Joukowski force on the bound segments, which carries the
-                                // leading-edge suction the pressure loads lack (docs/aero.md)
+  LoadsModel loads = LoadsModel::pressure;
+  std::optional<LeadingEdge> leading_edge;  // empty: the model's own (pressure: none, vortex: attached)
 };
 
 // The default core radius for a lattice: a quarter of its shortest panel mid-line (chordwise or spanwise),

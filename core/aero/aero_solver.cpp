@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/aero/vortex_loads.hpp"
 #include "core/common/errors.hpp"
 #include "core/kinematics/frames.hpp"
 
@@ -73,6 +74,11 @@ double default_wake_core_radius(const Lattice& l) {
 }
 
 namespace {
+// Whether the loads need the Kutta-Joukowski forces of the bound segments (and so the suction).
+bool needs_segment_forces(const AeroConfig& c) {
+  return c.loads == LoadsModel::vortex || c.leading_edge.value_or(LeadingEdge::none) != LeadingEdge::none;
+}
+
 // The configuration with its wings checked and its defaults filled in: core radius 0 means the smallest
 // default of the wings.
 AeroConfig with_defaults(AeroConfig c) {
@@ -93,6 +99,7 @@ AeroConfig with_defaults(AeroConfig c) {
     for (const AeroWing& w : c.wings) c.wake_core_radius = std::min(c.wake_core_radius, default_wake_core_radius(w.lattice));
     c.wake_core_radius = std::max(c.wake_core_radius, c.core_radius);
   }
+  if (!c.leading_edge) c.leading_edge = c.loads == LoadsModel::vortex ? LeadingEdge::attached : LeadingEdge::none;
   return c;
 }
 }  // namespace
@@ -152,6 +159,10 @@ AeroSolver::AeroSolver(AeroConfig config)
                     &ws.force_point_velocity})
       v->assign(np, Vec3::Zero());
     for (auto* v : {&ws.circulation, &ws.delta_p, &ws.delta_cp}) v->assign(np, 0.0);
+    if (needs_segment_forces(c)) {
+      ws.panel_suction.assign(np, Vec3::Zero());
+      ws.strip_suction.assign(l.n_span, Vec3::Zero());
+    }
     ws.corner_velocity.assign(l.corners.size(), Vec3::Zero());
     ws.ring_corner_velocity.assign(l.corners.size(), Vec3::Zero());
   }
@@ -163,7 +174,7 @@ AeroSolver::AeroSolver(AeroConfig config)
   gamma_.resize(unknowns_);
   previous_gamma_.assign(unknowns_, 0.0);
   older_gamma_.assign(unknowns_, 0.0);
-  const int max_targets = std::max({unknowns_, wake_nodes, c.vortex_force ? bound_segments : 0});
+  const int max_targets = std::max({unknowns_, wake_nodes, needs_segment_forces(c) ? bound_segments : 0});
   targets_.reserve(max_targets);
   velocities_.reserve(max_targets);
   views_.reserve(2 * n_wings);  // up to two views a wing
@@ -449,16 +460,11 @@ void AeroSolver::compute_loads() {
   }
 
   const double q_ref = 0.5 * c.density * u_ref_ * u_ref_;
-  const WindAxes axes = wind_axes(v_inf_);
-  TotalLoads& tot = solution_.totals;
-  tot = TotalLoads{};
   for (int w = 0; w < n_wings; ++w) {
     WingSolution& ws = solution_.wings[w];
     const Lattice& l = ws.lattice;
     const int nc = l.n_chord, ns = l.n_span;
     const auto& g = ws.circulation;
-    WingLoads& wl = ws.loads;
-    wl = WingLoads{};
     for (int i = 0; i < nc; ++i)
       for (int j = 0; j < ns; ++j) {
         const int q = l.panel(i, j);
@@ -480,39 +486,30 @@ void AeroSolver::compute_loads() {
         const double dp = c.density * (v.dot(gradient) + potential_jump_rate(w, i, j));
         ws.delta_p[q] = dp;
         ws.delta_cp[q] = dp / q_ref;
-        const Vec3 f = dp * l.areas[q] * l.normals[q];
-        ws.panel_force[q] = f;
-        wl.force_i += f;
-        wl.moment_i += (ws.force_point[q] - ws.pose.origin).cross(f);
-        wl.power -= f.dot(ws.force_point_velocity[q]);
+        ws.panel_force[q] = dp * l.areas[q] * l.normals[q];
       }
-    const Mat3& T_ia = ws.pose.T_ia;
-    const Mat3& T_ib = ws.pose.T_ib;
-    wl.force_a = T_ia.transpose() * wl.force_i;
-    wl.force_b = T_ib.transpose() * wl.force_i;
-    wl.moment_a = T_ia.transpose() * wl.moment_i;
-    wl.moment_b = T_ib.transpose() * wl.moment_i;
-    wl.lift = wl.force_i.dot(axes.lift);
-    wl.drag = wl.force_i.dot(axes.drag);
-    wl.side = wl.force_i.dot(axes.side);
+  }
+  if (needs_segment_forces(c)) kutta_joukowski_loads();
+
+  const WindAxes axes = wind_axes(v_inf_);
+  TotalLoads& tot = solution_.totals;
+  tot = TotalLoads{};
+  for (int w = 0; w < n_wings; ++w) {
+    WingSolution& ws = solution_.wings[w];
+    WingLoads& wl = ws.loads;
+    wl = wing_loads(ws.panel_force, ws.force_point, ws.force_point_velocity, ws.pose, axes);
+    for (const Vec3& s : ws.strip_suction) wl.suction_i += s;
     const Vec3 moment_about_i = ws.pose.origin.cross(wl.force_i) + wl.moment_i;
     tot.force_i += wl.force_i;
     tot.moment_i += moment_about_i;
     tot.power += wl.power;
+    tot.suction_i += wl.suction_i;
     if (c.symmetric) {
-      // The mirror image: forces reflect, moments (axial vectors) reflect with a change of sign.
-      WingLoads& im = solution_.image_loads[w];
-      im = wl;
-      im.force_i = kMirror * wl.force_i;
-      im.moment_i = -(kMirror * wl.moment_i);
-      const Mat3 T_ib_image = kMirror * T_ib * kMirror;
-      im.force_b = T_ib_image.transpose() * im.force_i;
-      im.moment_b = T_ib_image.transpose() * im.moment_i;
-      im.moment_a = -wl.moment_a;
-      im.side = im.force_i.dot(axes.side);
+      const WingLoads& im = solution_.image_loads[w] = mirror_image_loads(wl, ws.pose, axes);
       tot.force_i += im.force_i;
       tot.moment_i += -(kMirror * moment_about_i);
       tot.power += im.power;
+      tot.suction_i += im.suction_i;
     }
   }
   // The tethered body's axes: those of wing 0's pose.
@@ -525,61 +522,43 @@ void AeroSolver::compute_loads() {
   tot.CL = tot.lift / (q_ref * s_ref_);
   tot.CD = tot.drag / (q_ref * s_ref_);
   tot.CY = tot.side / (q_ref * s_ref_);
-  if (c.vortex_force) add_vortex_force();
 }
 
-// Kutta-Joukowski force on every bound segment, rho Gamma (V x l), V the local velocity relative to the
-// segment (kinematic plus everything induced; a segment induces nothing on itself), plus the unsteady
-// term rho dGamma/dt A n. The trailing-edge joint segment belongs to the wake (it is the newly shed vortex).
-void AeroSolver::add_vortex_force() {
+// The Kutta-Joukowski forces of the bound segments (vortex_loads.hpp), with the full local velocity at
+// each segment's midpoint: kinematic plus everything induced by every wing, wake and image (a segment
+// induces nothing on itself). Each spanwise segment's in-plane part is the suction; the vortex model's
+// panel force is the rest plus the chordwise segments' forces and the unsteady term rho dDelta phi/dt A n;
+// then the leading-edge treatment adds back what it makes of the suction.
+void AeroSolver::kutta_joukowski_loads() {
   const int n_wings = wing_count();
   const AeroConfig& c = config_;
+  const bool vortex = c.loads == LoadsModel::vortex;
   targets_.clear();
-  for (int w = 0; w < n_wings; ++w) {
-    const Lattice& l = solution_.wings[w].lattice;
-    for (int i = 0; i < l.n_chord; ++i)
-      for (int j = 0; j < l.n_span; ++j)
-        targets_.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i, j + 1)]));
-    for (int i = 0; i < l.n_chord; ++i)
-      for (int j = 0; j <= l.n_span; ++j)
-        targets_.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i + 1, j)]));
-  }
+  for (int w = 0; w < n_wings; ++w) append_bound_segment_midpoints(solution_.wings[w].lattice, vortex, targets_);
   velocities_.assign(targets_.size(), Vec3::Zero());
   views_.clear();
-  for (int w = 0; w < n_wings; ++w)
-    add_sheet_views(w);
+  for (int w = 0; w < n_wings; ++w) add_sheet_views(w);
   biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
 
   std::size_t k = 0;
-  TotalLoads& tot = solution_.totals;
   for (int w = 0; w < n_wings; ++w) {
     WingSolution& ws = solution_.wings[w];
     const Lattice& l = ws.lattice;
-    const auto& g = ws.circulation;
-    auto gamma = [&](int i, int j) { return (i < 0 || j < 0 || j >= l.n_span) ? 0.0 : g[l.panel(i, j)]; };
-    auto segment_force = [&](int a, int b, double strength) -> Vec3 {
-      const Vec3 v = v_inf_ - 0.5 * (ws.ring_corner_velocity[a] + ws.ring_corner_velocity[b]) + velocities_[k++];
-      return (c.density * strength) * v.cross(l.ring_corners[b] - l.ring_corners[a]);
-    };
-    Vec3 f = Vec3::Zero();
-    for (int i = 0; i < l.n_chord; ++i)
-      for (int j = 0; j < l.n_span; ++j) f += segment_force(l.node(i, j), l.node(i, j + 1), gamma(i, j) - gamma(i - 1, j));
-    for (int i = 0; i < l.n_chord; ++i)
-      for (int j = 0; j <= l.n_span; ++j) {
-        const bool shared_root = j == 0 && c.symmetric && c.root_joined;  // cancels with the image's
-        f += segment_force(l.node(i, j), l.node(i + 1, j), shared_root ? 0.0 : gamma(i, j - 1) - gamma(i, j));
-      }
-    for (int i = 0; i < l.n_chord; ++i)
-      for (int j = 0; j < l.n_span; ++j) {
-        const int q = l.panel(i, j);
-        f += c.density * potential_jump_rate(w, i, j) * l.areas[q] * l.normals[q];
-      }
-    ws.loads.vortex_force_i = f;
-    tot.vortex_force_i += f;
-    if (c.symmetric) {
-      solution_.image_loads[w].vortex_force_i = kMirror * f;
-      tot.vortex_force_i += kMirror * f;
-    }
+    const int np = l.panels(), chordwise = vortex ? l.n_chord * (l.n_span + 1) : 0;
+    const BoundFlow flow{l, ws.circulation, ws.ring_corner_velocity, v_inf_, c.density};
+    const std::span<const Vec3> induced(velocities_.data() + k, np + chordwise);
+    k += np + chordwise;
+    if (vortex)
+      for (int i = 0; i < l.n_chord; ++i)
+        for (int j = 0; j < l.n_span; ++j) {
+          const int q = l.panel(i, j);
+          ws.panel_force[q] = c.density * potential_jump_rate(w, i, j) * l.areas[q] * l.normals[q];
+        }
+    spanwise_segment_forces(flow, induced.first(np), ws.panel_suction);
+    split_suction(l, ws.panel_suction, vortex ? std::span<Vec3>(ws.panel_force) : std::span<Vec3>());
+    strip_suction(l, ws.panel_suction, ws.strip_suction);
+    if (vortex) add_chordwise_segment_forces(flow, induced.subspan(np), c.symmetric && c.root_joined, ws.panel_force);
+    apply_leading_edge(*c.leading_edge, l, ws.circulation, ws.panel_suction, ws.strip_suction, ws.panel_force);
   }
 }
 

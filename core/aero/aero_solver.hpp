@@ -1,6 +1,7 @@
 // The unsteady vortex-lattice solver (Katz & Plotkin 2001, sec. 13.12): vortex rings on each wing's lattice,
 // zero normal flow at the control points, the trailing-edge ring shed every step, a none / prescribed /
-// free wake, and loads from the unsteady Bernoulli equation. docs/aero.md has the method.
+// free wake, and loads from the unsteady Bernoulli equation or the Kutta-Joukowski theorem with a
+// leading-edge treatment (attached, none, Polhamus). docs/aero.md has the method.
 //
 // A step is two calls. solve() finds the circulation at the step's time for given lattice shapes and
 // changes no state, so a coupled (free-wing) iteration can call it repeatedly with new deflections.
@@ -35,11 +36,18 @@ struct WingSolution {
   std::vector<Vec3> induced_velocity;         // (n_chord x n_span) at control points, from the wakes and the
                                               // other wings' (and images') bound rings, m/s
   std::vector<double> circulation;            // (n_chord x n_span), m^2/s
-  std::vector<double> delta_p;                // (n_chord x n_span), p_lower - p_upper, Pa
+  std::vector<double> delta_p;                // (n_chord x n_span), p_lower - p_upper, Pa: the unsteady
+                                              // Bernoulli jump, whatever the loads model
   std::vector<double> delta_cp;               // (n_chord x n_span)
-  std::vector<Vec3> panel_force;              // (n_chord x n_span), N, in {i}: delta_p * area * normal
+  std::vector<Vec3> panel_force;              // (n_chord x n_span), N, in {i}: the loads model's force with
+                                              // the leading-edge treatment (pressure: delta_p * area * normal)
   std::vector<Vec3> force_point;              // (n_chord x n_span): where panel_force acts (the midpoint of
                                               // the ring's leading, bound segment), in {i}
+  std::vector<Vec3> panel_suction;            // (n_chord x n_span), N, in {i}: the in-plane part of each
+                                              // ring's spanwise-segment Kutta-Joukowski force (vortex_loads.hpp)
+  std::vector<Vec3> strip_suction;            // (n_span), N, in {i}: each chordwise strip's leading-edge
+                                              // suction, attached flow. Both empty when the loads need no
+                                              // suction (pressure model, leading edge none)
   std::vector<Vec3> force_point_velocity;     // (n_chord x n_span), m/s, in {i}
   WingLoads loads;
 };
@@ -120,7 +128,7 @@ class AeroSolver {
   void build_influence_matrix();
   void compute_loads();
   double potential_jump_rate(int w, int i, int j) const;
-  void add_vortex_force();
+  void kutta_joukowski_loads();  // panel forces of the vortex model and the suction
   void fill_snapshot(AeroSnapshot& out) const;
   SheetView view(int w, int first_row, int rows, const std::vector<double>& span, const std::vector<double>& stream,
                  double core_radius) const;

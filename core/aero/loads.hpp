@@ -4,6 +4,7 @@
 #include <span>
 
 #include "core/common/types.hpp"
+#include "core/kinematics/wing_pose.hpp"
 
 namespace flapsim {
 
@@ -15,7 +16,8 @@ struct WingLoads {
   Vec3 moment_i = Vec3::Zero(), moment_b = Vec3::Zero(), moment_a = Vec3::Zero();  // N m
   double lift = 0, drag = 0, side = 0;  // N, wind axes
   double power = 0;                     // W: power the wing does on the air, -sum F_panel . v_panel
-  Vec3 vortex_force_i = Vec3::Zero();   // N, Kutta-Joukowski force with suction (config.vortex_force)
+  Vec3 suction_i = Vec3::Zero();        // N: the attached-flow leading-edge suction of all strips, whatever the
+                                        // leading-edge treatment did with it (zero when not computed)
 };
 
 // All wings (and images) together; moments about the {i} origin (the tethered body's reference point).
@@ -25,7 +27,7 @@ struct TotalLoads {
   double lift = 0, drag = 0, side = 0;                    // N, wind axes
   double power = 0;                                       // W, done on the air
   double CL = 0, CD = 0, CY = 0;                          // lift, drag, side / (q_ref S_ref)
-  Vec3 vortex_force_i = Vec3::Zero();                     // N (config.vortex_force)
+  Vec3 suction_i = Vec3::Zero();                          // N, as WingLoads::suction_i
 };
 
 // Wind axes (CONVENTIONS.md): drag along V_inf, lift perpendicular to it in the plane of V_inf and z_i,
@@ -35,5 +37,15 @@ struct WindAxes {
   Vec3 drag, side, lift;  // unit vectors in {i}
 };
 WindAxes wind_axes(const Vec3& freestream_velocity);
+
+// One wing's resultant of panel forces (N, in {i}) acting at their force points (m, in {i}) that move with
+// force_point_velocity (m/s): force and moment about the hinge in {i}, {b} and {a}, wind-axes components,
+// power. All spans have one entry per panel. suction_i is left zero.
+WingLoads wing_loads(std::span<const Vec3> panel_force, std::span<const Vec3> force_point,
+                     std::span<const Vec3> force_point_velocity, const WingPose& pose, const WindAxes& axes);
+
+// The loads of the mirror image (y -> -y) of a wing with loads `real` and pose `pose`: forces reflect,
+// moments (axial vectors) reflect with a change of sign.
+WingLoads mirror_image_loads(const WingLoads& real, const WingPose& pose, const WindAxes& axes);
 
 }  // namespace flapsim

@@ -22,22 +22,26 @@ std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_en
   return f;
 }
 
-Lattice make_lattice(const Planform& planform, const LatticeSpec& spec) {
+namespace {
+
+void check_spec(const LatticeSpec& spec) {
   if (spec.n_chord < 1) throw InputError("[lattice] chordwise", 0, "expected at least 1 panel, got " + std::to_string(spec.n_chord));
   if (spec.n_span < 1) throw InputError("[lattice] spanwise", 0, "expected at least 1 panel, got " + std::to_string(spec.n_span));
+}
+
+// The lattice with node (i, j) at point(y[j], f_i), f the chordwise fractions; InputError if a panel has no
+// area (below 1e-14 of `area`).
+template <class Point>
+Lattice lattice_at(const std::vector<double>& y, const LatticeSpec& spec, double area, Point point) {
   Lattice lat;
   lat.n_chord = spec.n_chord;
   lat.n_span = spec.n_span;
   const auto fc = spacing_fractions(spec.n_chord, spec.chordwise, false);
-  const auto fs = spacing_fractions(spec.n_span, spec.spanwise, true);
   lat.corners.resize((spec.n_chord + 1) * (spec.n_span + 1));
-  for (int j = 0; j <= spec.n_span; ++j) {
-    const double y = planform.span() * fs[j];
-    const double xle = planform.leading_edge_x(y), xte = planform.trailing_edge_x(y);
-    for (int i = 0; i <= spec.n_chord; ++i) lat.corners[lat.node(i, j)] = Vec3(xle + fc[i] * (xte - xle), y, 0.0);
-  }
+  for (int j = 0; j <= spec.n_span; ++j)
+    for (int i = 0; i <= spec.n_chord; ++i) lat.corners[lat.node(i, j)] = point(y[j], fc[i]);
   update_lattice_geometry(lat);
-  const double min_area = 1e-14 * planform.area();
+  const double min_area = 1e-14 * area;
   for (int i = 0; i < lat.n_chord; ++i)
     for (int j = 0; j < lat.n_span; ++j)
       if (!(lat.areas[lat.panel(i, j)] > min_area))
@@ -45,6 +49,43 @@ Lattice make_lattice(const Planform& planform, const LatticeSpec& spec) {
                          "panel (chordwise " + std::to_string(i + 1) + ", spanwise " + std::to_string(j + 1) +
                              ") has zero area: the planform has no chord there");
   return lat;
+}
+
+// Stations at the spanwise spacing over [0, span].
+std::vector<double> stations(double span, const LatticeSpec& spec) {
+  std::vector<double> y = spacing_fractions(spec.n_span, spec.spanwise, true);
+  for (double& v : y) v *= span;
+  return y;
+}
+
+}  // namespace
+
+Lattice make_lattice(const Planform& planform, const LatticeSpec& spec, const CamberLine& camber) {
+  check_spec(spec);
+  return lattice_at(stations(planform.span(), spec), spec, planform.area(), [&](double y, double f) {
+    const double xle = planform.leading_edge_x(y);
+    return section_point(Vec3(xle, y, 0.0), planform.trailing_edge_x(y) - xle, 0.0, camber, f);
+  });
+}
+
+Lattice make_lattice(const SectionedWing& wing, const LatticeSpec& spec) {
+  check_spec(spec);
+  std::vector<double> y = stations(wing.span(), spec);
+  std::vector<bool> moved(y.size(), false);
+  const auto& sections = wing.sections();
+  for (std::size_t k = 1; k + 1 < sections.size(); ++k) {
+    const double ys = sections[k].y;
+    std::size_t nearest = 1;
+    for (std::size_t j = 1; j + 1 < y.size(); ++j)
+      if (std::abs(y[j] - ys) < std::abs(y[nearest] - ys)) nearest = j;
+    if (y.size() < 3 || moved[nearest])
+      throw InputError("[lattice] spanwise", 0,
+                       std::to_string(spec.n_span) + " panels cannot put a panel edge on each of the " +
+                           std::to_string(sections.size()) + " sections; use more spanwise panels");
+    y[nearest] = ys;
+    moved[nearest] = true;
+  }
+  return lattice_at(y, spec, wing.planform().area(), [&](double yj, double f) { return wing.point(yj, f); });
 }
 
 void update_lattice_geometry(Lattice& lat) {

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "core/common/types.hpp"
+#include "core/geometry/camber_line.hpp"
 #include "core/geometry/planform.hpp"
+#include "core/geometry/wing_sections.hpp"
 
 namespace flapsim {
 
@@ -42,7 +44,13 @@ struct Lattice {
 std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_end_only);
 
 // Throws InputError if n_chord or n_span < 1 or a panel has zero area (within 1e-14 of the planform area).
-Lattice make_lattice(const Planform& planform, const LatticeSpec& spec);
+// The chords lie along x_a; with a camber line the nodes follow it (z = c z/c(x/c)), flat by default.
+Lattice make_lattice(const Planform& planform, const LatticeSpec& spec, const CamberLine& camber = {});
+
+// The lattice on a sectioned wing's mean surface (dihedral, twist and camber make it non-planar). The
+// stations follow the spanwise spacing, with the station nearest each inner section moved onto it so
+// that a kink between sections falls on a panel edge; InputError if two sections would share a station.
+Lattice make_lattice(const SectionedWing& wing, const LatticeSpec& spec);
 
 // Recomputes ring corners, control points, normals and areas from `corners` (after a deformation).
 void update_lattice_geometry(Lattice& lattice);

@@ -1,0 +1,21 @@
+// Whether two lattices placed in one frame overlap: a panel edge of one passes through a panel of the
+// other, or a control point of one lies within a tolerance of the other's surface (coincident or stacked
+// wings). Touching along a shared edge (a left/right pair joined at the root) is not an overlap.
+#pragma once
+
+#include <optional>
+
+#include "core/common/types.hpp"
+#include "core/geometry/lattice.hpp"
+
+namespace flapsim {
+
+struct LatticeOverlap {
+  int panel_a = 0, panel_b = 0;  // a panel of each lattice where they meet
+  Vec3 point = Vec3::Zero();     // a point where they meet, in the lattices' frame
+};
+
+// The first overlap found (panels of `a` in order), or none.
+std::optional<LatticeOverlap> find_overlap(const Lattice& a, const Lattice& b, double tolerance);
+
+}  // namespace flapsim
