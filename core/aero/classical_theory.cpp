@@ -23,4 +23,14 @@ std::complex<double> theodorsen_lift(double k, std::complex<double> h_over_b, st
 
 double garrick_plunge_thrust(double k, double h0_over_b) { return M_PI * k * k * h0_over_b * h0_over_b * std::norm(theodorsen(k)); }
 
+double thin_airfoil_zero_lift_angle(const CamberLine& camber, int intervals) {
+  double sum = 0;
+  const double h = M_PI / intervals;
+  for (int k = 0; k < intervals; ++k) {
+    const double th = (k + 0.5) * h;
+    sum += camber.slope(0.5 * (1 - std::cos(th))) * (std::cos(th) - 1);
+  }
+  return -sum * h / M_PI;
+}
+
 }  // namespace flapsim

@@ -1,8 +1,10 @@
-// Closed forms of classical unsteady thin-airfoil theory, the 2-D limits the vortex-lattice solver is
-// validated against. Reduced frequency k = omega b / U with b the semichord.
+// Closed forms of classical (steady and unsteady) thin-airfoil theory, the 2-D limits the vortex-lattice
+// solver is validated against. Reduced frequency k = omega b / U with b the semichord.
 #pragma once
 
 #include <complex>
+
+#include "core/geometry/camber_line.hpp"
 
 namespace flapsim {
 
@@ -23,5 +25,11 @@ std::complex<double> theodorsen_lift(double k, std::complex<double> h_over_b, st
 // Garrick's mean thrust coefficient T / (q c) of a plate plunging with amplitude h0 (leading-edge suction
 // included; Garrick 1936, NACA Report 567): C_T = pi k^2 (h0 / b)^2 (F^2 + G^2).
 double garrick_plunge_thrust(double k, double h0_over_b);
+
+// Thin-airfoil theory's zero-lift angle of a mean line, rad (Glauert; Anderson, Fundamentals of
+// Aerodynamics, the cambered airfoil, sec. 4.8): alpha_0 = -(1/pi) int_0^pi dz/dx (cos th - 1) dth with
+// x/c = (1 - cos th) / 2, by the midpoint rule over `intervals` steps in th. NACA 2412: -2.077 deg (the
+// worked example of that section).
+double thin_airfoil_zero_lift_angle(const CamberLine& camber, int intervals = 4096);
 
 }  // namespace flapsim
