@@ -9,19 +9,25 @@
 namespace flapsim {
 namespace {
 
-using Triangle = std::array<Vec3, 3>;
+// A triangle of a panel and which of its sides lie on the lattice's outline (leading or trailing edge,
+// root or tip): a point there is on the surface's boundary, where touching is allowed.
+struct Triangle {
+  std::array<Vec3, 3> v;
+  std::array<bool, 3> outline;  // side v0-v1, v1-v2, v2-v0
+};
 
-// The two triangles of panel q (split along its (i, j) - (i+1, j+1) diagonal).
+// The two triangles of panel q, split along its (i, j) - (i+1, j+1) diagonal.
 std::array<Triangle, 2> panel_triangles(const Lattice& l, int q) {
   const int i = q / l.n_span, j = q % l.n_span;
   const Vec3 &a = l.corners[l.node(i, j)], &b = l.corners[l.node(i + 1, j)], &c = l.corners[l.node(i + 1, j + 1)],
              &d = l.corners[l.node(i, j + 1)];
-  return {Triangle{a, b, c}, Triangle{a, c, d}};
+  return {Triangle{{a, b, c}, {j == 0, i + 1 == l.n_chord, false}},
+          Triangle{{a, c, d}, {false, j + 1 == l.n_span, i == 0}}};
 }
 
 // The point of triangle t closest to p (Ericson, Real-Time Collision Detection, 2005, sec. 5.1.5).
 Vec3 closest_point(const Triangle& t, const Vec3& p) {
-  const Vec3 &a = t[0], &b = t[1], &c = t[2];
+  const Vec3 &a = t.v[0], &b = t.v[1], &c = t.v[2];
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -41,19 +47,21 @@ Vec3 closest_point(const Triangle& t, const Vec3& p) {
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-// Where segment p -> q crosses the interior of triangle t (Moller & Trumbore 1997), strictly: not at the
-// segment's ends, not on the triangle's edges, not when they are coplanar.
+// Where segment p -> q meets triangle t (Moller & Trumbore 1997), ends included, unless the point lies on
+// the lattice's outline or the segment lies in the triangle's plane.
 std::optional<Vec3> crossing(const Vec3& p, const Vec3& q, const Triangle& t) {
   constexpr double eps = 1e-9;
-  const Vec3 d = q - p, e1 = t[1] - t[0], e2 = t[2] - t[0];
+  const Vec3 d = q - p, e1 = t.v[1] - t.v[0], e2 = t.v[2] - t.v[0];
   const Vec3 h = d.cross(e2);
   const double det = e1.dot(h);
   if (std::abs(det) <= eps * d.norm() * e1.norm() * e2.norm()) return std::nullopt;
-  const Vec3 s = p - t[0];
+  const Vec3 s = p - t.v[0];
   const double u = s.dot(h) / det;
   const Vec3 r = s.cross(e1);
   const double v = d.dot(r) / det, w = e2.dot(r) / det;
-  if (u > eps && v > eps && u + v < 1 - eps && w > eps && w < 1 - eps) return p + w * d;
+  const bool inside = u >= -eps && v >= -eps && u + v <= 1 + eps && w >= -eps && w <= 1 + eps;
+  const bool on_outline = (t.outline[0] && v < eps) || (t.outline[1] && u + v > 1 - eps) || (t.outline[2] && u < eps);
+  if (inside && !on_outline) return p + w * d;
   return std::nullopt;
 }
 

@@ -1,6 +1,7 @@
-// Whether two lattices placed in one frame overlap: a panel edge of one passes through a panel of the
-// other, or a control point of one lies within a tolerance of the other's surface (coincident or stacked
-// wings). Touching along a shared edge (a left/right pair joined at the root) is not an overlap.
+// Whether two lattices placed in one frame overlap: a panel edge of one meets the surface of the other
+// away from its outline (they cross, or one ends on the other), or a control point of one lies within a
+// tolerance of the other's surface (coincident or stacked wings). Touching along the outline (a left/right
+// pair joined at the root, tandem wings edge to edge) is not an overlap.
 #pragma once
 
 #include <optional>
