@@ -55,8 +55,9 @@ struct AeroWing {
 struct AeroConfig {
   std::vector<AeroWing> wings;  // the right wings; interacting in one flow
   bool symmetric = false;       // each wing has a mirror image (y -> -y) in the flow; needs beta = 0
-  bool root_joined = true;      // symmetric: each root chord (j = 0 edge) is shared with its image, so the
-                                // spanwise pressure term sees the image's circulation there (not a free edge)
+  bool root_joined = true;      // symmetric: the root chord (j = 0 edge) of each wing hinged on the mirror
+                                // plane (y = 0) is shared with its image, so the spanwise pressure term sees
+                                // the image's circulation there (not a free edge)
   Freestream freestream;
   double density = 1.225;       // kg/m^3
   double dt = 0;                // time step, s

@@ -436,6 +436,14 @@ double AeroSolver::potential_jump_rate(int w, int i, int j) const {
   return step_ >= 2 ? (3 * f[0] - 4 * f[1] + f[2]) / (2 * config_.dt) : (f[0] - f[1]) / config_.dt;
 }
 
+// Whether wing w's root chord is shared with its mirror image: a symmetric run, root_joined, and the hinge
+// on the mirror plane (a wing further out has a free root edge).
+bool AeroSolver::root_joined(int w) const {
+  const WingSolution& ws = solution_.wings[w];
+  return config_.symmetric && config_.root_joined &&
+         std::abs(ws.pose.origin.y()) <= 1e-9 * (ws.lattice.corners.back() - ws.pose.origin).norm();
+}
+
 void AeroSolver::compute_loads() {
   const int n_wings = wing_count();
   const AeroConfig& c = config_;
@@ -465,6 +473,7 @@ void AeroSolver::compute_loads() {
     const Lattice& l = ws.lattice;
     const int nc = l.n_chord, ns = l.n_span;
     const auto& g = ws.circulation;
+    const bool joined = root_joined(w);
     for (int i = 0; i < nc; ++i)
       for (int j = 0; j < ns; ++j) {
         const int q = l.panel(i, j);
@@ -477,7 +486,7 @@ void AeroSolver::compute_loads() {
         const Vec3 tau_j = 0.5 * (l.corners[l.node(i, j + 1)] + l.corners[l.node(i + 1, j + 1)] -
                                   l.corners[l.node(i, j)] - l.corners[l.node(i + 1, j)]);
         const double g_ahead = i > 0 ? g[l.panel(i - 1, j)] : 0.0;
-        const double g_inboard = j > 0 ? g[l.panel(i, j - 1)] : (c.symmetric && c.root_joined ? g[q] : 0.0);
+        const double g_inboard = j > 0 ? g[l.panel(i, j - 1)] : (joined ? g[q] : 0.0);
         const double dc = tau_i.norm(), db = tau_j.norm();
         const Vec3 ti = tau_i / dc, tj = tau_j / db;
         const double d_i = (g[q] - g_ahead) / dc, d_j = (g[q] - g_inboard) / db, skew = ti.dot(tj);
@@ -557,7 +566,7 @@ void AeroSolver::kutta_joukowski_loads() {
     spanwise_segment_forces(flow, induced.first(np), ws.panel_suction);
     split_suction(l, ws.panel_suction, vortex ? std::span<Vec3>(ws.panel_force) : std::span<Vec3>());
     strip_suction(l, ws.panel_suction, ws.strip_suction);
-    if (vortex) add_chordwise_segment_forces(flow, induced.subspan(np), c.symmetric && c.root_joined, ws.panel_force);
+    if (vortex) add_chordwise_segment_forces(flow, induced.subspan(np), root_joined(w), ws.panel_force);
     apply_leading_edge(*c.leading_edge, l, ws.circulation, ws.panel_suction, ws.strip_suction, ws.panel_force);
   }
 }

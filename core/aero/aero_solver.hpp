@@ -127,6 +127,7 @@ class AeroSolver {
   bool same_relative_geometry() const;
   void build_influence_matrix();
   void compute_loads();
+  bool root_joined(int w) const;
   double potential_jump_rate(int w, int i, int j) const;
   void kutta_joukowski_loads();  // panel forces of the vortex model and the suction
   void fill_snapshot(AeroSnapshot& out) const;
