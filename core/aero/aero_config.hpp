@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/enum_names.hpp"
 #include "core/common/types.hpp"
 #include "core/geometry/lattice.hpp"
 #include "core/kinematics/motion.hpp"
@@ -19,7 +20,9 @@ enum class WakeModel {
   prescribed,  // wake nodes move with the freestream
   free,        // wake nodes move with the local velocity: freestream + bound and wake vorticity (roll-up)
 };
-const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free": the case file's words
+inline constexpr EnumNames<WakeModel, 3> kWakeModelNames{
+    {{"none", WakeModel::none}, {"prescribed", WakeModel::prescribed}, {"free", WakeModel::free}}};
+inline const char* wake_model_name(WakeModel model) { return name_of(kWakeModelNames, model); }
 
 // How the wings' forces are computed (docs/aero.md, Loads).
 enum class LoadsModel {
@@ -27,7 +30,8 @@ enum class LoadsModel {
   vortex,    // Kutta-Joukowski force on every bound segment plus the unsteady term: carries the leading-edge
              // suction and the induced drag
 };
-const char* loads_model_name(LoadsModel model);  // "pressure", "vortex": the case file's words
+inline constexpr EnumNames<LoadsModel, 2> kLoadsModelNames{{{"pressure", LoadsModel::pressure}, {"vortex", LoadsModel::vortex}}};
+inline const char* loads_model_name(LoadsModel model) { return name_of(kLoadsModelNames, model); }
 
 // What the leading edge does with its suction, the in-plane Kutta-Joukowski force of each chordwise strip.
 enum class LeadingEdge {
@@ -36,9 +40,11 @@ enum class LeadingEdge {
   polhamus,  // the suction turned normal to the surface: the vortex lift of a separated leading edge
              // (Polhamus 1966, NASA TN D-3767)
 };
-const char* leading_edge_name(LeadingEdge edge);  // "attached", "none", "polhamus"
+inline constexpr EnumNames<LeadingEdge, 3> kLeadingEdgeNames{
+    {{"attached", LeadingEdge::attached}, {"none", LeadingEdge::none}, {"polhamus", LeadingEdge::polhamus}}};
+inline const char* leading_edge_name(LeadingEdge edge) { return name_of(kLeadingEdgeNames, edge); }
 
-// Air velocity far from the wings in {i} (CONVENTIONS.md): U (cos a cos b, -sin b, sin a cos b).
+// Air velocity far from the wings in {i} (docs/conventions.md): U (cos a cos b, -sin b, sin a cos b).
 struct Freestream {
   double speed = 0;  // U, m/s
   double alpha = 0;  // angle of attack, rad
@@ -51,6 +57,7 @@ struct AeroWing {
   Lattice lattice;                       // undeformed, in wing axes {a}
   std::shared_ptr<const Motion> motion;  // pose of {a} in {i} and the shape change (twist) in {a}
 };
+std::string wing_label(const AeroWing& wing, int index);  // for messages: "wing 2 'hind'" (index from 0)
 
 struct AeroConfig {
   std::vector<AeroWing> wings;  // the right wings; interacting in one flow

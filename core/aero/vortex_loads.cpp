@@ -19,23 +19,6 @@ Vec3 segment_force(const BoundFlow& f, int a, int b, double strength, const Vec3
 
 }  // namespace
 
-const char* loads_model_name(LoadsModel model) {
-  switch (model) {
-    case LoadsModel::pressure: return "pressure";
-    case LoadsModel::vortex: return "vortex";
-  }
-  return "?";
-}
-
-const char* leading_edge_name(LeadingEdge edge) {
-  switch (edge) {
-    case LeadingEdge::attached: return "attached";
-    case LeadingEdge::none: return "none";
-    case LeadingEdge::polhamus: return "polhamus";
-  }
-  return "?";
-}
-
 void append_bound_segment_midpoints(const Lattice& l, bool chordwise, std::vector<Vec3>& out) {
   for (int i = 0; i < l.n_chord; ++i)
     for (int j = 0; j < l.n_span; ++j) out.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i, j + 1)]));

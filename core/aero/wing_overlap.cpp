@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 #include "core/geometry/lattice_overlap.hpp"
 
 namespace flapsim {
@@ -15,20 +16,13 @@ Lattice placed(const Lattice& l, const WingPose& pose) {
   return out;
 }
 
-std::string wing_name(const AeroConfig& c, std::size_t w) {
-  return "wing " + std::to_string(w + 1) + (c.wings[w].name.empty() ? "" : " '" + c.wings[w].name + "'");
-}
-
-std::string panel_name(const Lattice& l, int q) {
-  return "panel (chordwise " + std::to_string(q / l.n_span + 1) + ", spanwise " + std::to_string(q % l.n_span + 1) + ")";
-}
 
 }  // namespace
 
 void check_wings_apart(const AeroConfig& c) {
   std::vector<Lattice> lattices;
   for (const AeroWing& w : c.wings) {
-    if (!w.motion) throw InputError("[aero] " + wing_name(c, lattices.size()), 0, "has no motion");
+    if (!w.motion) throw InputError("[aero] " + wing_label(w, static_cast<int>(lattices.size())), 0, "has no motion");
     lattices.push_back(placed(w.lattice, w.motion->pose(c.start_time)));
   }
   for (std::size_t a = 0; a < lattices.size(); ++a)
@@ -37,10 +31,10 @@ void check_wings_apart(const AeroConfig& c) {
       if (const auto o = find_overlap(lattices[a], lattices[b], tolerance)) {
         const Vec3& p = o->point;
         throw InputError("[aero] wings", 0,
-                         wing_name(c, a) + " and " + wing_name(c, b) + " overlap at t = " + std::to_string(c.start_time) +
-                             " s: " + panel_name(lattices[a], o->panel_a) + " of the first meets " +
-                             panel_name(lattices[b], o->panel_b) + " of the second near (" + std::to_string(p.x()) +
-                             ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ") m");
+                         wing_label(c.wings[a], static_cast<int>(a)) + " and " + wing_label(c.wings[b], static_cast<int>(b)) + " overlap at t = " + format_number(c.start_time) +
+                             " s: " + panel_label(lattices[a], o->panel_a) + " of the first meets " +
+                             panel_label(lattices[b], o->panel_b) + " of the second near (" + format_number(p.x()) +
+                             ", " + format_number(p.y()) + ", " + format_number(p.z()) + ") m");
       }
     }
 }

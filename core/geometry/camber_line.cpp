@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 
 namespace flapsim {
 
@@ -29,16 +30,16 @@ CamberLine CamberLine::table(std::vector<Vec2> points, const std::string& source
   if (points.size() < 2) throw InputError(source, 0, "a camber table needs at least 2 points (x/c, z/c)");
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec2& p = points[k];
-    const std::string where = "camber point " + std::to_string(k + 1) + " (" + std::to_string(p.x()) + ", " +
-                              std::to_string(p.y()) + ")";
+    const std::string where = "camber point " + std::to_string(k + 1) + " (" + format_number(p.x()) + ", " +
+                              format_number(p.y()) + ")";
     if (!p.allFinite()) throw InputError(source, 0, where + " is not finite");
     if (k > 0 && !(p.x() > points[k - 1].x()))
       throw InputError(source, 0, where + ": x/c must increase strictly along the table (previous x/c " +
-                                      std::to_string(points[k - 1].x()) + ")");
+                                      format_number(points[k - 1].x()) + ")");
   }
   if (points.front().x() != 0 || points.back().x() != 1)
-    throw InputError(source, 0, "a camber table runs from x/c = 0 to x/c = 1 (got " + std::to_string(points.front().x()) +
-                                    " to " + std::to_string(points.back().x()) + ")");
+    throw InputError(source, 0, "a camber table runs from x/c = 0 to x/c = 1 (got " + format_number(points.front().x()) +
+                                    " to " + format_number(points.back().x()) + ")");
   if (points.front().y() != 0 || points.back().y() != 0)
     throw InputError(source, 0, "a camber line starts and ends on the chord: z/c = 0 at x/c = 0 and 1");
   CamberLine c;

@@ -45,9 +45,7 @@ Lattice lattice_at(const std::vector<double>& y, const LatticeSpec& spec, double
   for (int i = 0; i < lat.n_chord; ++i)
     for (int j = 0; j < lat.n_span; ++j)
       if (!(lat.areas[lat.panel(i, j)] > min_area))
-        throw InputError("[lattice]", 0,
-                         "panel (chordwise " + std::to_string(i + 1) + ", spanwise " + std::to_string(j + 1) +
-                             ") has zero area: the planform has no chord there");
+        throw InputError("[lattice]", 0, panel_label(lat, lat.panel(i, j)) + " has zero area: the planform has no chord there");
   return lat;
 }
 
@@ -86,6 +84,10 @@ Lattice make_lattice(const SectionedWing& wing, const LatticeSpec& spec) {
     moved[nearest] = true;
   }
   return lattice_at(y, spec, wing.planform().area(), [&](double yj, double f) { return wing.point(yj, f); });
+}
+
+std::string panel_label(const Lattice& l, int q) {
+  return "panel (chordwise " + std::to_string(q / l.n_span + 1) + ", spanwise " + std::to_string(q % l.n_span + 1) + ")";
 }
 
 void update_lattice_geometry(Lattice& lat) {

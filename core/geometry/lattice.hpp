@@ -3,8 +3,10 @@
 // line, its control point at the panel's three-quarter chord.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "core/common/enum_names.hpp"
 #include "core/common/types.hpp"
 #include "core/geometry/camber_line.hpp"
 #include "core/geometry/planform.hpp"
@@ -15,6 +17,7 @@ namespace flapsim {
 // Uniform: equal steps. Cosine, chordwise: x = (1 - cos(pi i / n)) / 2, clustered at both edges.
 // Cosine, spanwise: y = span sin(pi j / (2 n)), clustered at the tip (the root is a hinge or a mirror plane).
 enum class Spacing { Uniform, Cosine };
+inline constexpr EnumNames<Spacing, 2> kSpacingNames{{{"uniform", Spacing::Uniform}, {"cosine", Spacing::Cosine}}};
 
 struct LatticeSpec {
   int n_chord = 4;
@@ -39,6 +42,9 @@ struct Lattice {
   int panel(int i, int j) const { return i * n_span + j; }
   int panels() const { return n_chord * n_span; }
 };
+
+// For messages: "panel (chordwise 2, spanwise 5)" (counted from 1) of panel index q.
+std::string panel_label(const Lattice& lattice, int q);
 
 // Fractions in [0, 1] for n steps; the first is 0 and the last 1.
 std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_end_only);

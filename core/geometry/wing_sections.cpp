@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 
 namespace flapsim {
 
@@ -18,12 +19,12 @@ SectionedWing::SectionedWing(std::vector<WingSection> sections, CamberLine cambe
         !std::isfinite(s.twist))
       throw InputError(source, 0, where + "every value must be finite");
     if (k == 0 && s.y != 0)
-      throw InputError(source, 0, where + "the first section is the root, expected y = 0, got y = " + std::to_string(s.y));
+      throw InputError(source, 0, where + "the first section is the root, expected y = 0, got y = " + format_number(s.y));
     if (k > 0 && !(s.y > sections_[k - 1].y))
-      throw InputError(source, 0, where + "y = " + std::to_string(s.y) + " is not above the previous section's y = " +
-                                      std::to_string(sections_[k - 1].y) + ": y increases strictly from the root");
+      throw InputError(source, 0, where + "y = " + format_number(s.y) + " is not above the previous section's y = " +
+                                      format_number(sections_[k - 1].y) + ": y increases strictly from the root");
     if (!(s.chord > 0))
-      throw InputError(source, 0, where + "chord " + std::to_string(s.chord) + ", expected a positive chord (m)");
+      throw InputError(source, 0, where + "chord " + format_number(s.chord) + ", expected a positive chord (m)");
   }
 }
 

@@ -9,6 +9,7 @@
 #include "core/aero/classical_theory.hpp"
 #include "core/aero/wing_overlap.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/units.hpp"
 #include "core/geometry/lattice_overlap.hpp"
 #include "core/kinematics/motion.hpp"
 
@@ -16,7 +17,7 @@ using namespace flapsim;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = kRadPerDeg;
 
 std::string message_of(const std::function<void()>& f) {
   try {
