@@ -52,6 +52,29 @@ void BM_PeerCase(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PeerCase)->Args({1, 149})->Args({2, 149})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The loads models on one thread, 149 steps: 0 pressure (the default: no suction computed), 1 pressure with
+// Polhamus' vortex lift (the suction from the spanwise segments), 2 vortex (Kutta-Joukowski on every segment).
+void BM_PeerCaseLoads(benchmark::State& state) {
+  const int variant = static_cast<int>(state.range(0));
+  omp_set_num_threads(1);
+  double thrust = 0;
+  long long evaluations = 0;
+  for (auto _ : state) {
+    AeroConfig c = peer_case(149);
+    c.loads = variant == 2 ? LoadsModel::vortex : LoadsModel::pressure;
+    if (variant == 1) c.leading_edge = LeadingEdge::polhamus;
+    AeroSolver solver(c);
+    for (int k = 0; k < c.steps; ++k) {
+      thrust -= solver.solve().totals.force_i.x();
+      solver.commit();
+    }
+    evaluations = solver.biot_savart_evaluations();
+  }
+  benchmark::DoNotOptimize(thrust);
+  state.counters["biot_savart_evals"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_PeerCaseLoads)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 // Growth with the number of wing beats on one thread (free wake: O(N^2) in the steps; 50 steps a beat).
 BENCHMARK(BM_PeerCase)
     ->Args({1, 50})

@@ -30,7 +30,8 @@ enum class LoadsModel {
   vortex,    // Kutta-Joukowski force on every bound segment plus the unsteady term: carries the leading-edge
              // suction and the induced drag
 };
-inline constexpr EnumNames<LoadsModel, 2> kLoadsModelNames{{{"pressure", LoadsModel::pressure}, {"vortex", LoadsModel::vortex}}};
+inline constexpr EnumNames<LoadsModel, 2> kLoadsModelNames{
+    {{"pressure", LoadsModel::pressure}, {"vortex", LoadsModel::vortex}}};
 inline const char* loads_model_name(LoadsModel model) { return name_of(kLoadsModelNames, model); }
 
 // What the leading edge does with its suction, the in-plane Kutta-Joukowski force of each chordwise strip.

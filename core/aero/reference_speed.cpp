@@ -20,7 +20,8 @@ double mean_tip_speed(const AeroWing& wing, int samples) {
   }
   const double mean = sum / samples;
   if (!(mean > 0))
-    throw InputError(key, 0, "the tip of wing '" + wing.name + "' does not move: without a freestream, give a reference speed");
+    throw InputError(key, 0,
+                     "the tip of wing '" + wing.name + "' does not move: without a freestream, give a reference speed");
   return mean;
 }
 

@@ -21,10 +21,12 @@ Vec3 segment_force(const BoundFlow& f, int a, int b, double strength, const Vec3
 
 void append_bound_segment_midpoints(const Lattice& l, bool chordwise, std::vector<Vec3>& out) {
   for (int i = 0; i < l.n_chord; ++i)
-    for (int j = 0; j < l.n_span; ++j) out.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i, j + 1)]));
+    for (int j = 0; j < l.n_span; ++j)
+      out.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i, j + 1)]));
   if (!chordwise) return;
   for (int i = 0; i < l.n_chord; ++i)
-    for (int j = 0; j <= l.n_span; ++j) out.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i + 1, j)]));
+    for (int j = 0; j <= l.n_span; ++j)
+      out.push_back(0.5 * (l.ring_corners[l.node(i, j)] + l.ring_corners[l.node(i + 1, j)]));
 }
 
 void spanwise_segment_forces(const BoundFlow& f, std::span<const Vec3> induced, std::span<Vec3> out) {

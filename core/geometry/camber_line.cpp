@@ -16,7 +16,8 @@ CamberLine CamberLine::naca(const std::string& name, const std::string& source) 
                            std::all_of(lower.begin() + 4, lower.end(), [](unsigned char ch) { return std::isdigit(ch); });
   if (!four_digits)
     throw InputError(source, 0,
-                     "unknown camber '" + name + "': expected a NACA 4-digit name such as \"naca2412\" or a table of (x/c, z/c)");
+                     "unknown camber '" + name +
+                         "': expected a NACA 4-digit name such as \"naca2412\" or a table of (x/c, z/c)");
   CamberLine c;
   c.m_ = (lower[4] - '0') / 100.0;
   c.p_ = (lower[5] - '0') / 10.0;

@@ -31,7 +31,8 @@ std::shared_ptr<const Motion> held_at(const Vec3& root) {
 // Steady flow at 4 deg past the given wings (each with its mirror image), vortex loads: the last solve.
 AeroSolution steady_flow(const std::vector<Vec3>& roots) {
   AeroConfig c;
-  for (std::size_t k = 0; k < roots.size(); ++k) c.wings.push_back({"wing " + std::to_string(k), cranked_wing(), held_at(roots[k])});
+  for (std::size_t k = 0; k < roots.size(); ++k)
+    c.wings.push_back({"wing " + std::to_string(k), cranked_wing(), held_at(roots[k])});
   c.symmetric = true;
   c.freestream = {1.0, 4 * kDeg, 0.0};
   c.density = 1.0;

@@ -133,7 +133,8 @@ TEST(CamberLine, TheLatticeFollowsTheMeanLine) {
   const auto f = spacing_fractions(8, Spacing::Cosine, false);
   for (int i = 0; i <= 8; ++i) EXPECT_NEAR(flat_planform.corners[flat_planform.node(i, 2)].z(), 0.5 * c.z(f[i]), 1e-15);
   const double t = 3 * kDeg;
-  const Lattice twisted = make_lattice(two_sections({0, 0, 0, 0.5, t}, {2, 0, 0, 0.5, t}, c), {8, 4, Spacing::Cosine, Spacing::Uniform});
+  const Lattice twisted =
+      make_lattice(two_sections({0, 0, 0, 0.5, t}, {2, 0, 0, 0.5, t}, c), {8, 4, Spacing::Cosine, Spacing::Uniform});
   for (int i = 0; i <= 8; ++i) {
     const Vec3 expected(0.5 * (f[i] * std::cos(t) + c.z(f[i]) * std::sin(t)), 1.0,
                         0.5 * (-f[i] * std::sin(t) + c.z(f[i]) * std::cos(t)));
@@ -145,7 +146,9 @@ TEST(CamberLine, TheLatticeFollowsTheMeanLine) {
 }
 
 TEST(WingGeometryErrors, BadSectionsAndCambersNameWhatIsWrong) {
-  const auto sections = [](std::vector<WingSection> s) { return message_of([&] { SectionedWing(s, {}, "case.toml: [wing] sections"); }); };
+  const auto sections = [](std::vector<WingSection> s) {
+    return message_of([&] { SectionedWing(s, {}, "case.toml: [wing] sections"); });
+  };
   std::string m = sections({{0, 0, 0, 1, 0}, {1, 0, 0, 1, 0}, {1, 0, 0, 1, 0}});
   EXPECT_TRUE(contains(m, "case.toml: [wing] sections") && contains(m, "section 3") && contains(m, "increases strictly")) << m;
   m = sections({{0, 0, 0, 1, 0}, {2, 0, 0, 1, 0}, {1, 0, 0, 1, 0}});
