@@ -1,6 +1,7 @@
-// Several wings in one flow, the vortex loads on a mirror pair, hover (no freestream) and the defaults of
-// the loads model.
+// Several wings in one flow, the vortex loads on a mirror pair, hover (no freestream), and the defaults and
+// reproducibility of the loads models.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <string>
@@ -200,4 +201,29 @@ TEST(LoadsModel, TheLeadingEdgeDefaultsToTheModelsOwn) {
   EXPECT_GT(sum.norm(), 0);
   EXPECT_STREQ(loads_model_name(LoadsModel::vortex), "vortex");
   EXPECT_STREQ(leading_edge_name(LeadingEdge::polhamus), "polhamus");
+}
+
+TEST(LoadsModel, VortexLoadsDoNotDependOnTheThreadCount) {
+  // The same run on 1, 2 and 3 threads: the same forces and suction, bit for bit.
+  const int saved = omp_get_max_threads();
+  std::vector<AeroSolution> last;
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    AeroConfig c = symmetric_wing(Planform::rectangle(2.63, 1.0), {4, 8}, flap_about_root(30 * kDeg, 0.1), 2 * kDeg, 0.5,
+                                  10, WakeModel::free);
+    c.loads = LoadsModel::vortex;
+    c.leading_edge = LeadingEdge::polhamus;
+    AeroSolver s(c);
+    for (int k = 0; k + 1 < c.steps; ++k) {
+      s.solve();
+      s.commit();
+    }
+    last.push_back(s.solve());
+  }
+  omp_set_num_threads(saved);
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_EQ(last[k].totals.force_i, last[0].totals.force_i);
+    EXPECT_EQ(last[k].totals.power, last[0].totals.power);
+    EXPECT_EQ(last[k].wings[0].strip_suction, last[0].wings[0].strip_suction);
+  }
 }
