@@ -1,17 +1,60 @@
-// Figures drawn into PNG files: `flapsim figure` (one, DIR/NAME.png), `flapsim figures` (all of them, a
-// progress line each, then DIR/contact_sheet.png) and the main job. Every option is checked before any
-// work; the images go through one StagedOutput, so a failure part-way leaves DIR as it was.
+// Figures drawn into files: `flapsim figure` (one, DIR/NAME.png, or .svg or .pdf for a plot), `flapsim
+// figures` (all of them as PNG, a progress line each, then DIR/contact_sheet.png) and the main job. A 3-D
+// scene is drawn by the OpenGL renderer, a plot by Cairo (render/plot/). Every option is checked before
+// any work; the files go through one StagedOutput, so a failure part-way leaves DIR as it was.
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/figure.hpp"
 #include "app/progress.hpp"
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 #include "core/io/staged_output.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "render/plot/plot_font.hpp"
+#include "render/plot/plot_output.hpp"
 
 namespace flapsim::app {
+
+namespace {
+
+// A plot's pixels, the same as `flapsim figure NAME` writes; a missing font is Unavailable.
+render::Image plot_pixels(const FigureEntry& figure, const FigureOptions& options) {
+  try {
+    return plot::plot_image(figure.plot(options), options.width_px, options.height_px);
+  } catch (const plot::FontUnavailable& e) {
+    throw Unavailable(e.what());
+  }
+}
+
+// A plot figure as DIR/NAME.FORMAT, needing no GL.
+void write_plot_figure(const FigureEntry& figure, const FigureOptions& options, plot::PlotFormat format,
+                       StagedOutput& output, const std::string& file) {
+  try {
+    plot::write_plot(figure.plot(options), output.file(file), format, options.width_px, options.height_px);
+  } catch (const plot::FontUnavailable& e) {
+    throw Unavailable(e.what());
+  }
+}
+
+// A scene figure as DIR/NAME.png.
+void render_scene_figure(const FigureEntry& figure, const FigureOptions& options, render::GlBackend backend,
+                         StagedOutput& output, const std::string& file) {
+  const scene::Scene scene = figure.scene(options);
+  try {
+    render::OffscreenRenderer renderer(backend, options.width_px, options.height_px);
+    std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer.context().description().c_str());
+    render::write_png(renderer.render(scene), output.file(file));
+  } catch (const render::GlUnavailable& e) {
+    throw Unavailable(e.what());
+  }
+}
+
+}  // namespace
 
 Dimensions parse_image_size(const std::string& text) {
   const Dimensions size = parse_dimensions(text, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
@@ -21,23 +64,26 @@ Dimensions parse_image_size(const std::string& text) {
 
 int draw_figure(const FigureRequest& request) {
   const FigureEntry& figure = find_figure(request.name);
+  const plot::PlotFormat format = plot::parse_plot_format(request.format, "--format");
+  if (format != plot::PlotFormat::Png && !figure.plot) {
+    std::vector<std::string> plots;
+    for (const FigureEntry& e : figure_registry())
+      if (e.plot) plots.push_back(e.name);
+    throw InputError("--format " + request.format + ": figure '" + figure.name +
+                     "' is a 3-D scene, written as png only (svg and pdf: " + name_list(plots) + ")");
+  }
   const Dimensions size = parse_image_size(request.size);
   const FigureOptions options = parse_figure_options(request.lattice, size);
-  const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");
+  const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");  // checked for a plot too
   StagedOutput output(request.output_dir);
-  const scene::Scene scene = figure.build(options);
-  try {
-    render::OffscreenRenderer renderer(backend, size.first, size.second);
-    std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer.context().description().c_str());
-    const render::Image image = renderer.render(scene);
-    const std::string file = figure.name + ".png";
-    render::write_png(image, output.file(file));
-    output.commit();
-    std::printf("%s\n", (request.output_dir / file).string().c_str());
-    return kExitOk;
-  } catch (const render::GlUnavailable& e) {
-    throw Unavailable(e.what());
-  }
+  const std::string file = figure.name + "." + plot::extension(format);
+  if (figure.plot)
+    write_plot_figure(figure, options, format, output, file);
+  else
+    render_scene_figure(figure, options, backend, output, file);
+  output.commit();
+  std::printf("%s\n", (request.output_dir / file).string().c_str());
+  return kExitOk;
 }
 
 int draw_figures(const FiguresRequest& request) {
@@ -55,13 +101,15 @@ int draw_figures(const FiguresRequest& request) {
     std::vector<std::string> names;
     for (std::size_t k = 0; k < figures.size(); ++k) {
       const auto start = std::chrono::steady_clock::now();
-      const render::Image image = renderer.render(figures[k].build(options));
-      const std::string file = figures[k].name + ".png";
+      const FigureEntry& figure = figures[k];
+      const render::Image image =
+          figure.plot ? plot_pixels(figure, options) : renderer.render(figure.scene(options));
+      const std::string file = figure.name + ".png";
       render::write_png(image, output.file(file));
       thumbnails.push_back(render::box_downscale(image, layout.factor));
-      names.push_back(figures[k].name);
+      names.push_back(figure.name);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf("[%zu/%zu] %s -> %s (%s)\n", k + 1, figures.size(), figures[k].name.c_str(),
+      std::printf("[%zu/%zu] %s -> %s (%s)\n", k + 1, figures.size(), figure.name.c_str(),
                   (request.output_dir / file).string().c_str(), format_duration(seconds).c_str());
       std::fflush(stdout);
     }
