@@ -48,15 +48,22 @@ int check(const std::string& case_file) {
   const auto& w = spec.wing;
   const auto& t = spec.time;
   std::printf("case      %s (%s)\n", spec.name.c_str(), spec.file.string().c_str());
-  std::printf("planform  %s, %s, span %s m per wing, root chord %s m, area %s m^2 (all wings)\n",
-              name_of(kPlanformNames, w.planform), w.symmetric ? "symmetric pair" : "one wing", g(model.planform.span()).c_str(),
-              g(model.planform.chord(0.0)).c_str(), g(model.reference_area()).c_str());
+  const std::string shape = w.sections ? std::to_string(w.sections->sections().size()) + " sections"
+                                       : std::string(name_of(kPlanformNames, w.planform));
+  std::printf("planform  %s, %s, span %s m per wing, root chord %s m, area %s m^2 (all wings)%s\n", shape.c_str(),
+              w.symmetric ? "symmetric pair" : "one wing", g(model.planform.span()).c_str(),
+              g(model.planform.chord(0.0)).c_str(), g(model.reference_area()).c_str(),
+              w.camber.flat() ? "" : ", cambered");
   std::printf("lattice   %d x %d panels per wing (%s x %s), %d in all\n", spec.lattice.n_chord, spec.lattice.n_span,
               name_of(kSpacingNames, spec.lattice.chordwise), name_of(kSpacingNames, spec.lattice.spanwise),
               model.lattice.panels() * model.wings);
   std::printf("flow      U %s m/s, rho %s kg/m^3, alpha %s deg, beta %s deg\n", g(spec.flow.speed).c_str(),
               g(spec.flow.density).c_str(), g(spec.flow.alpha * kDegPerRad).c_str(),
               g(spec.flow.beta * kDegPerRad).c_str());
+  if (spec.flow.speed == 0)
+    std::printf("hover     reference speed %s m/s\n", g(run.solver().reference_speed()).c_str());
+  std::printf("loads     %s, leading edge %s\n", loads_model_name(run.solver().config().loads),
+              leading_edge_name(*run.solver().config().leading_edge));
   std::printf("motion    %s\n", motion_text(spec.motion).c_str());
   std::printf("wake      %s\n", wake_name(spec.wake.model));
   if (spec.wake.model != WakeModel::none) {

@@ -94,7 +94,8 @@ CaseSpec with_parameters(const CaseSpec& base, const CaseParameters& p) {
     spec.time.dt /= time_factor;  // the same steps per beat
   }
 
-  if (!(p.speed > 0) || !std::isfinite(p.speed)) throw InputError("speed", 0, "expected a speed > 0 m/s");
+  const bool hover = p.speed == 0 && old.speed == 0;  // a hover case may stay one
+  if (!(p.speed > 0 || hover) || !std::isfinite(p.speed)) throw InputError("speed", 0, "expected a speed > 0 m/s");
   spec.flow.speed = p.speed;
   spec.wake.model = p.wake;
   if (spec.structure) {

@@ -656,6 +656,8 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
       o.wake_nodes[n] = M * Vec3(s.x[first + n], s.y[first + n], s.z[first + n]);
     const auto wake = s.gamma.begin() + s.n_chord * s.n_span;
     o.wake_circulation.assign(wake, wake + s.wake_rows * s.n_span);
+    o.strip_suction.resize(ws.strip_suction.size());
+    for (std::size_t j = 0; j < ws.strip_suction.size(); ++j) o.strip_suction[j] = M * ws.strip_suction[j];
     o.loads = image ? solution_.image_loads[w] : ws.loads;
   }
 }

@@ -44,6 +44,8 @@ struct WingSnapshot {
   std::vector<Vec3> wake_nodes;          // in {i}, (wake_rows+1) x (n_span+1); row 0 is the shed row behind
                                          // the trailing edge, then the wake from newest to oldest
   std::vector<double> wake_circulation;  // (wake_rows x n_span), row 0 newest
+  std::vector<Vec3> strip_suction;       // (n_span), N, in {i}: each chordwise strip's attached-flow
+                                         // leading-edge suction; empty when the loads compute none
   WingLoads loads;
 };
 

@@ -41,10 +41,11 @@ std::shared_ptr<const Motion> make_motion(const MotionSpec& m, const Planform& p
 }  // namespace
 
 CaseModel build_case_model(const CaseSpec& spec) {
-  Planform planform = make_planform(spec.wing);
+  const std::optional<SectionedWing>& sections = spec.wing.sections;
+  Planform planform = sections ? sections->planform() : make_planform(spec.wing);
   Lattice lattice = [&] {
     try {
-      return make_lattice(planform, spec.lattice);
+      return sections ? make_lattice(*sections, spec.lattice) : make_lattice(planform, spec.lattice, spec.wing.camber);
     } catch (const InputError& e) {  // the lattice knows its section, not the file
       throw InputError(spec.file.string(), 0, e.what());
     }

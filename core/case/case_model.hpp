@@ -1,5 +1,6 @@
 // What a validated CaseSpec becomes before a run: the planform and lattice of the right wing (the left wing
-// of a symmetric pair is its mirror image, y -> -y) and the prescribed motion.
+// of a symmetric pair is its mirror image, y -> -y) and the prescribed motion. A sectioned wing's planform
+// is its sections' outline (the reference area) and its lattice lies on its mean surface.
 #pragma once
 
 #include <memory>

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "core/aero/reference_speed.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/case/structure_snapshot.hpp"
 #include "core/common/errors.hpp"
@@ -12,6 +13,8 @@
 #include "core/coupling/inertial_loads.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/forces_csv.hpp"
+#include "core/output/suction_csv.hpp"
+#include "core/output/wings_csv.hpp"
 
 namespace flapsim {
 
@@ -28,12 +31,24 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   c.core_radius = default_core_radius(model.lattice);
   c.wake_core_radius = spec.wake.core_radius;  // 0: the solver's default
   c.reference_area = model.reference_area();
+  c.loads = spec.loads.model;
+  c.leading_edge = spec.loads.leading_edge;
+  c.reference_speed = spec.flow.reference_speed;
+  if (spec.flow.speed == 0 && c.reference_speed == 0) {  // hover: the first wing's flapping scales it
+    try {
+      c.reference_speed = mean_tip_speed(c.wings.front());
+    } catch (const InputError&) {  // the parser saw the motion periodic: its tip stays still
+      throw InputError(spec.flow.speed_where + ": 0 (hover), and the wing's tip does not move to scale the "
+                                               "coefficients: give [flow] reference_speed");
+    }
+  }
   return c;
 }
 
 CaseRun::CaseRun(CaseSpec spec) : spec_(std::move(spec)), model_(build_case_model(spec_)) {
+  AeroConfig config = aero_config(spec_, model_);  // its errors name the file already
   try {
-    solver_ = std::make_unique<AeroSolver>(aero_config(spec_, model_));
+    solver_ = std::make_unique<AeroSolver>(std::move(config));
     if (spec_.structure) {
       const WingModel wing = load_wing_model(spec_.structure->model_or_moth());
       wing_mass_ = fe_mass_properties(wing);
@@ -107,6 +122,8 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   summary.steps = spec_.time.steps;
   summary.dt = spec_.time.dt;
   summary.period = spec_.motion.periodic() ? spec_.motion.period() : std::numeric_limits<double>::infinity();
+  summary.loads_model = loads_model_name(solver_->config().loads);
+  summary.leading_edge = leading_edge_name(*solver_->config().leading_edge);
   const double u_ref = solver_->reference_speed();
   summary.dynamic_pressure = 0.5 * spec_.flow.density * u_ref * u_ref;
   summary.reference_area = solver_->reference_area();
@@ -122,7 +139,9 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   ForcesCsvWriter forces(out.file("forces.csv"));
+  CsvFile wings(out.file("wings.csv"), kWingsCsvHeader);
   summary.outputs.push_back("forces.csv");
+  summary.outputs.push_back("wings.csv");
   std::optional<WingBeatCsvWriter> beat_csv;
   if (flapping) {
     beat_csv.emplace(out.file("wing_beat.csv"));
@@ -130,6 +149,7 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   }
   std::vector<WingBeatRow> beat_rows;
   std::optional<SnapshotWriter> frames;
+  std::optional<CsvFile> suction;
   std::string first_nonconvergence;
   fault_step_ = options.fault_step;
   try {
@@ -137,7 +157,17 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
       if (step.coupling && !step.coupling->converged && first_nonconvergence.empty())
         first_nonconvergence = describe_nonconvergence(*step.coupling, step.beat.t, spec_.coupling);
       forces.write(step.forces);
+      write_wing_rows(wings, step.snapshot);
+      if (summary.wing_names.empty())
+        for (const WingSnapshot& w : step.snapshot.wings) summary.wing_names.push_back(w.name);
+      std::vector<WingForceRow>& wing_rows = summary.wing_rows.emplace_back();
+      for (const WingSnapshot& w : step.snapshot.wings) wing_rows.push_back(wing_force_row(w));
       if (beat_csv) beat_csv->write(step.beat);
+      if (!suction && !step.snapshot.wings.front().strip_suction.empty()) {  // the loads compute it
+        suction.emplace(out.file("suction.csv"), kSuctionCsvHeader);
+        summary.outputs.push_back("suction.csv");
+      }
+      if (suction) write_suction_rows(*suction, step.snapshot);
       if (options.snapshots) {
         if (!frames) {
           frames.emplace(out.file("snapshots.bin"),

@@ -12,7 +12,9 @@
 #include "core/aero/aero_config.hpp"
 #include "core/common/enum_names.hpp"
 #include "core/coupling/coupling_options.hpp"
+#include "core/geometry/camber_line.hpp"
 #include "core/geometry/lattice.hpp"
+#include "core/geometry/wing_sections.hpp"
 #include "core/kinematics/motion.hpp"
 #include "core/output/view_spec.hpp"
 #include "core/structure/structure_options.hpp"
@@ -21,26 +23,37 @@ namespace flapsim {
 
 // [flow]: the freestream, V_inf = U (cos a cos b, -sin b, sin a cos b) in {i} (docs/conventions.md).
 struct FlowSpec {
-  double speed = 0.0;      // U, m/s (required)
+  double speed = 0.0;      // U, m/s (required; 0: hover)
   double density = 1.225;  // rho, kg/m^3
   double alpha = 0.0;      // angle of attack, rad
   double beta = 0.0;       // sideslip, rad
+  double reference_speed = 0.0;  // U_ref of the coefficients, m/s; 0: U, or in hover the first wing's mean
+                                 // tip speed (core/aero/reference_speed.hpp)
+  std::string speed_where;       // "<file>:<line>: [flow] speed", for messages found once the wing is built
 };
 
 enum class PlanformKind { Rectangle, Ellipse, Moth };
 inline constexpr EnumNames<PlanformKind, 3> kPlanformNames{
     {{"rectangle", PlanformKind::Rectangle}, {"ellipse", PlanformKind::Ellipse}, {"moth", PlanformKind::Moth}}};
 
-// [wing]
+// [wing]: a named planform, or sections (taper, sweep, dihedral, twist) that replace it; either with a camber line.
 struct WingSpec {
   PlanformKind planform = PlanformKind::Rectangle;
   double span = 0.0;             // m: tip to tip of the pair when symmetric, else root to tip of the one wing
   double chord = 0.0;            // root chord, m (rectangle, ellipse)
   bool symmetric = false;        // a mirrored left wing too (y -> -y of the right wing)
   std::filesystem::path model;   // the wing model's model.toml (moth)
+  std::optional<SectionedWing> sections;  // `sections`, with the camber line; replaces planform, span, chord
+  CamberLine camber;             // `camber` (flat by default); a sectioned wing holds its own
 
   int wings() const { return symmetric ? 2 : 1; }
-  double semispan() const { return symmetric ? 0.5 * span : span; }  // root to tip of one wing
+  double semispan() const { return symmetric ? 0.5 * span : span; }  // root to tip of one wing (not sections)
+};
+
+// [loads]: how the forces are computed (core/aero/aero_config.hpp, docs/aero.md).
+struct LoadsSpec {
+  LoadsModel model = LoadsModel::pressure;
+  std::optional<LeadingEdge> leading_edge;  // empty: the model's own (pressure: none, vortex: attached)
 };
 
 enum class MotionKind { Fixed, Heave, Pitch, RootAngles };
@@ -102,6 +115,7 @@ struct CaseSpec {
   FlowSpec flow;
   WingSpec wing;
   LatticeSpec lattice;  // [lattice]: panels per wing
+  LoadsSpec loads;
   MotionSpec motion;
   WakeSpec wake;
   TimeSpec time;

@@ -1,30 +1,26 @@
 #include "core/output/forces_csv.hpp"
 
-#include <stdexcept>
-
-#include "core/common/errors.hpp"
+#include <string>
 
 namespace flapsim {
+namespace {
 
-ForcesCsvWriter::ForcesCsvWriter(const std::filesystem::path& file) : file_(file) {
-  out_ = std::fopen(file.c_str(), "w");
-  if (!out_) throw InputError(file.string(), 0, "cannot create file");
-  for (std::size_t c = 0; c < ForceRow::kColumns; ++c)
-    std::fprintf(out_, "%s%.*s", c ? "," : "", static_cast<int>(ForceRow::kHeader[c].size()), ForceRow::kHeader[c].data());
-  std::fputc('\n', out_);
-  std::fflush(out_);
+std::string header() {
+  std::string h;
+  for (std::string_view c : ForceRow::kHeader) h += (h.empty() ? "" : ",") + std::string(c);
+  return h;
 }
 
-ForcesCsvWriter::~ForcesCsvWriter() {
-  if (out_) std::fclose(out_);
-}
+}  // namespace
+
+ForcesCsvWriter::ForcesCsvWriter(const std::filesystem::path& file) : csv_(file, header()) {}
 
 void ForcesCsvWriter::write(const ForceRow& row) {
   const auto v = row.columns();
-  std::fprintf(out_, "%d", row.step);
-  for (std::size_t c = 1; c < v.size(); ++c) std::fprintf(out_, ",%.10g", v[c]);
-  std::fputc('\n', out_);
-  if (std::fflush(out_) != 0 || std::ferror(out_)) throw std::runtime_error(file_.string() + ": cannot write");
+  csv_.field(static_cast<long>(row.step));
+  for (std::size_t c = 1; c < v.size(); ++c) csv_.field(v[c]);
+  csv_.end_row();
+  csv_.flush();
 }
 
 }  // namespace flapsim

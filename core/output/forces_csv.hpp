@@ -2,9 +2,9 @@
 // that a run stopped by a numerical failure keeps every step before it.
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
 
+#include "core/io/csv_file.hpp"
 #include "core/output/force_row.hpp"
 
 namespace flapsim {
@@ -13,16 +13,12 @@ class ForcesCsvWriter {
  public:
   // Creates (truncates) `file` and writes the header; throws InputError naming the file if it cannot.
   explicit ForcesCsvWriter(const std::filesystem::path& file);
-  ~ForcesCsvWriter();
-  ForcesCsvWriter(const ForcesCsvWriter&) = delete;
-  ForcesCsvWriter& operator=(const ForcesCsvWriter&) = delete;
 
   // Numbers with 10 significant digits ("%.10g"): the same inputs give the same bytes.
   void write(const ForceRow& row);
 
  private:
-  std::filesystem::path file_;
-  std::FILE* out_ = nullptr;
+  CsvFile csv_;
 };
 
 }  // namespace flapsim

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <span>
+#include <tuple>
 #include <stdexcept>
 
 namespace flapsim {
@@ -12,6 +14,29 @@ std::size_t statistics_window_start(std::size_t rows, double period, double dt) 
   const auto per_cycle = static_cast<std::size_t>(std::max(1.0, std::round(period / dt)));
   return rows > per_cycle ? rows - per_cycle : 0;
 }
+
+namespace {
+
+// The mean and rms over rows [first, end) of each named column, value(row, column).
+template <class Value>
+std::pair<nlohmann::ordered_json, nlohmann::ordered_json> statistics(std::size_t first, std::size_t end,
+                                                                      std::span<const std::string_view> names,
+                                                                      Value value) {
+  nlohmann::ordered_json mean = nlohmann::ordered_json::object(), rms = nlohmann::ordered_json::object();
+  const double n = static_cast<double>(end - first);
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    double sum = 0, sum_sq = 0;
+    for (std::size_t r = first; r < end; ++r) {
+      const double v = value(r, c);
+      sum += v, sum_sq += v * v;
+    }
+    mean[std::string(names[c])] = sum / n;
+    rms[std::string(names[c])] = std::sqrt(sum_sq / n);
+  }
+  return {mean, rms};
+}
+
+}  // namespace
 
 nlohmann::ordered_json summary_json(const RunSummary& run) {
   using json = nlohmann::ordered_json;
@@ -26,6 +51,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   j["steps_completed"] = run.rows.size();
   j["dt"] = run.dt;
   j["period"] = std::isfinite(run.period) ? json(run.period) : json(nullptr);
+  j["loads"] = {{"model", run.loads_model}, {"leading_edge", run.leading_edge}};
   const auto axis = [](const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); };  // no -0
   j["reference"] = {{"dynamic_pressure", run.dynamic_pressure},
                     {"area", run.reference_area},
@@ -41,22 +67,24 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
     j["window"] = {{"first_step", run.rows[first].step},
                    {"last_step", run.rows.back().step},
                    {"what", std::isfinite(run.period) ? "the last cycle" : "the last step"}};
-    std::array<double, ForceRow::kColumns> sum{}, sum_sq{};
-    for (std::size_t r = first; r < run.rows.size(); ++r) {
-      const auto v = run.rows[r].columns();
-      for (std::size_t c = 0; c < v.size(); ++c) sum[c] += v[c], sum_sq[c] += v[c] * v[c];
-    }
-    const double n = static_cast<double>(run.rows.size() - first);
-    for (std::size_t c = 2; c < ForceRow::kColumns; ++c) {  // every column but step and t
-      const std::string name(ForceRow::kHeader[c]);
-      mean[name] = sum[c] / n;
-      rms[name] = std::sqrt(sum_sq[c] / n);
-    }
+    // Every forces.csv column but step and t.
+    std::tie(mean, rms) = statistics(first, run.rows.size(), std::span(ForceRow::kHeader).subspan(2),
+                                     [&](std::size_t r, std::size_t c) { return run.rows[r].columns()[c + 2]; });
   } else {
     j["window"] = nullptr;
   }
   j["mean"] = mean;
   j["rms"] = rms;
+  json wings = json::array();
+  for (std::size_t w = 0; w < run.wing_names.size(); ++w) {
+    json entry = {{"name", run.wing_names[w]}, {"mean", json::object()}, {"rms", json::object()}};
+    if (first < run.wing_rows.size())
+      std::tie(entry["mean"], entry["rms"]) =
+          statistics(first, run.wing_rows.size(), std::span(WingForceRow::kHeader),
+                     [&](std::size_t r, std::size_t c) { return run.wing_rows[r][w].values[c]; });
+    wings.push_back(entry);
+  }
+  j["wings"] = wings;
   if (run.wing_beat) j["wing_beat"] = wing_beat_json(*run.wing_beat);
   j["outputs"] = run.outputs;
   return j;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/output/force_row.hpp"
+#include "core/output/wings_csv.hpp"
 
 namespace flapsim {
 
@@ -26,12 +27,16 @@ struct RunSummary {
   int steps = 0;          // asked for
   double dt = 0;          // s
   double period = 0;      // s of the motion; infinity for a fixed wing
+  std::string loads_model;   // kLoadsModelNames (core/aero/aero_config.hpp)
+  std::string leading_edge;  // kLeadingEdgeNames, resolved (the model's own when the case gives none)
   double dynamic_pressure = 0;  // q_ref = 0.5 rho U_ref^2 of the coefficients, Pa
   double reference_area = 0;    // S, planform area of all wings, m^2
   WindAxes axes;                // of the freestream
   std::vector<std::string> warnings;
   std::vector<std::string> outputs;  // the files written into the output directory
   std::vector<ForceRow> rows;  // the steps done
+  std::vector<std::string> wing_names;               // the snapshot's wings: real ones, then mirror images
+  std::vector<std::vector<WingForceRow>> wing_rows;  // per step done: one row per wing, in wing_names' order
   std::optional<WingBeatSummary> wing_beat;  // root-angle motions: the last wing beat (core/output/wing_beat.hpp)
 };
 

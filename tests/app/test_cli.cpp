@@ -345,6 +345,19 @@ TEST_F(Cli, StructureThatDoesNotCoverThePlanformIsABadCase) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(Cli, BadWingSectionsAreABadCaseAndNothingIsWritten) {
+  std::string text = kTiny;
+  text.replace(text.find("span = 0.4\nchord = 0.1\n"), 22,
+               "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0.05}, {y = 0.1, chord = 0.05}]\n");
+  const fs::path case_file = write("sections.toml", text), out = dir() / "sections";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  const auto err = lines_of(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_NE(err[0].find("sections.toml:6: [wing] sections: section 3: y = 0.1 is not above"), std::string::npos) << err[0];
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(Cli, NumericalFailureExitsThreeAndKeepsTheStepsBeforeIt) {
   const fs::path case_file = write("tiny.toml", kTiny), out = dir() / "failed";
   const Result r = flapsim("run '" + case_file.string() + "' --fault-step 5 -o '" + out.string() + "'");

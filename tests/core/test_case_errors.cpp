@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/case/case_run.hpp"
 #include "core/case/case_spec.hpp"
 #include "test_case_files.hpp"
 
@@ -56,7 +57,7 @@ TEST(CaseErrors, UnknownKeySuggestsTheNearestValidOne) {
   // Far from every valid key: the valid keys are listed.
   EXPECT_EQ(error_of(with("density = 1.225", "density = 1.225\nviscosity = 1.5e-5")),
             "/cases/bad.toml:5: [flow] unknown key 'viscosity'; expected one of 'alpha_deg', 'beta_deg', "
-            "'density', 'speed'");
+            "'density', 'reference_speed', 'speed'");
 }
 
 TEST(CaseErrors, MisspeltRequiredKeyIsNamedAsTheMisspelling) {
@@ -96,7 +97,7 @@ TEST(CaseErrors, WrongType) {
 
 TEST(CaseErrors, NonPositiveValues) {
   EXPECT_EQ(error_of(with("speed = 3.36", "speed = -1")),
-            "/cases/bad.toml:3: [flow] speed: expected a positive number (m/s), got -1");
+            "/cases/bad.toml:3: [flow] speed: expected a non-negative number (m/s; 0: hover), got -1");
   EXPECT_EQ(error_of(with("density = 1.225", "density = 0")),
             "/cases/bad.toml:4: [flow] density: expected a positive number (kg/m^3), got 0");
   EXPECT_EQ(error_of(with("dt = 9.127e-4", "dt = 0.0")),
@@ -111,6 +112,59 @@ TEST(CaseErrors, NonPositiveValues) {
             "/cases/bad.toml:4: [flow] alpha_deg: expected an angle between -90 and 90 degrees, got 90");
   EXPECT_EQ(error_of(with("speed = 3.36", "speed = nan")),
             "/cases/bad.toml:3: [flow] speed: expected a finite number, got nan");
+}
+
+TEST(CaseErrors, WingSectionsAndCamber) {
+  const std::string planform = "span = 0.0968\nchord = 0.0184\n";
+  EXPECT_EQ(error_of(with(planform, "sections = [{y = 0.0, chord = 0.02}, {y = 0.03, chord = 0.01}, "
+                                    "{y = 0.02, chord = 0.01}]\n")),
+            "/cases/bad.toml:6: [wing] sections: section 3: y = 0.02 is not above the previous section's y = "
+            "0.03: y increases strictly from the root");
+  EXPECT_EQ(error_of(with(planform, "sections = [\n  {y = 0.0, chord = 0.02},\n  {y = 0.03, chord = 0.0},\n]\n")),
+            "/cases/bad.toml:8: [wing.sections[2]] chord: expected a positive number (m), got 0");
+  EXPECT_EQ(error_of(with(planform, "sections = [{y = 0.0, chord = 0.02}, {y = 0.03, chord = -0.01}]\n")),
+            "/cases/bad.toml:6: [wing.sections[2]] chord: expected a positive number (m), got -0.01");
+  EXPECT_EQ(error_of(with("chord = 0.0184\n", "chord = 0.0184\nsections = [{y = 0.0, chord = 0.02}, "
+                                              "{y = 0.03, chord = 0.01}]\n")),
+            "/cases/bad.toml:6: [wing] span: the sections give the wing's shape; remove this key or the sections");
+  EXPECT_EQ(error_of(with(planform, "sections = [{y = 0.0, chord = 0.02, sweep = 3}, {y = 0.03, chord = 0.01}]\n")),
+            "/cases/bad.toml:6: [wing.sections[1]] unknown key 'sweep'; expected one of 'chord', 'twist_deg', "
+            "'x_le', 'y', 'z_le'");
+  const std::string symmetric = "symmetric = true";
+  EXPECT_EQ(error_of(with(symmetric, "symmetric = true\ncamber = \"naca24x2\"")),
+            "/cases/bad.toml:9: [wing] camber: unknown camber 'naca24x2': expected a NACA 4-digit name such as "
+            "\"naca2412\" or a table of (x/c, z/c)");
+  EXPECT_EQ(error_of(with(symmetric, "symmetric = true\ncamber = {x_c = [0.0, 0.6, 0.5, 1.0], z_c = [0.0, 0.02, "
+                                     "0.02, 0.0]}")),
+            "/cases/bad.toml:9: [wing] camber: camber point 3 (0.5, 0.02): x/c must increase strictly along the "
+            "table (previous x/c 0.6)");
+  EXPECT_EQ(error_of(with(symmetric, "symmetric = true\ncamber = 2412")),
+            "/cases/bad.toml:9: [wing] camber: expected a NACA 4-digit name (\"naca2412\") or a table {x_c = [...], "
+            "z_c = [...]}");
+}
+
+TEST(CaseErrors, LoadsKeys) {
+  EXPECT_EQ(error_of(with("[motion]", "[loads]\nmodel = \"kutta\"\n[motion]")),
+            "/cases/bad.toml:13: [loads] model: expected one of 'pressure', 'vortex', got \"kutta\"");
+  EXPECT_EQ(error_of(with("[motion]", "[loads]\nleading_edge = \"separated\"\n[motion]")),
+            "/cases/bad.toml:13: [loads] leading_edge: expected one of 'attached', 'none', 'polhamus', got "
+            "\"separated\"");
+}
+
+TEST(CaseErrors, HoverWithoutAScale) {
+  const auto edit = [](std::string s, const std::string& from, const std::string& to) {
+    return s.replace(s.find(from), from.size(), to);
+  };
+  const std::string hover = with("speed = 3.36", "speed = 0.0");
+  const std::string fixed = edit(hover, "kind = \"heave\"\nfrequency_hz = 22.2\namplitude = 0.01\n", "kind = \"fixed\"\n");
+  EXPECT_EQ(error_of(fixed), "/cases/bad.toml:3: [flow] speed: 0 (hover) needs a flapping wing, whose mean tip speed "
+                             "scales the coefficients, or [flow] reference_speed");
+  EXPECT_NO_THROW(parse_case(edit(fixed, "speed = 0.0", "speed = 0.0\nreference_speed = 2.0"), "/cases/good.toml"));
+  // A periodic motion whose tip stays still (no heave): found once the wing is built.
+  const std::string still = edit(hover, "amplitude = 0.01", "amplitude = 0.0");
+  EXPECT_EQ(input_error([&] { CaseRun run(parse_case(still, "/cases/bad.toml")); }),
+            "/cases/bad.toml:3: [flow] speed: 0 (hover), and the wing's tip does not move to scale the coefficients: "
+            "give [flow] reference_speed");
 }
 
 TEST(CaseErrors, ConflictingKeys) {

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/case/case_run.hpp"
+#include "core/io/csv_table.hpp"
 #include "tests/core/test_case_files.hpp"
 #include "tests/support/small_flap_case.hpp"
 
@@ -125,6 +129,43 @@ TEST(RunSteps, HandsOnWhatTheRunWrites) {
   for (std::size_t k = 0; k < handed.size(); ++k) {
     EXPECT_EQ(summary.rows[k].columns(), handed[k].columns()) << "step " << k;
     EXPECT_EQ(phi[k], spec.motion.angles.phi->at(handed[k].t).value);  // the wing-beat row of the same step
+  }
+}
+
+// wings.csv: one row per wing and step whose sum over the wings is the step's forces.csv row (moments about
+// the {i} origin in both), the mirror image's side force and roll and yaw moments opposite to the right
+// wing's; summary.json's per-wing means add up to the totals' means.
+TEST(CaseRun, WingRowsAddUpToTheTotals) {
+  testing::ScratchDir dir;
+  {
+    StagedOutput out(dir.path() / "run");
+    CaseRunOptions options;
+    options.snapshots = false;
+    CaseRun(parse_case(test_support::small_flap_case_toml(1), "/cases/flap.toml")).run(out, options);
+    out.commit();
+  }
+  const CsvTable forces = CsvTable::read((dir.path() / "run/forces.csv").string());
+  const CsvTable wings = CsvTable::read((dir.path() / "run/wings.csv").string());
+  ASSERT_EQ(wings.rows(), 2 * forces.rows());
+  const std::vector<std::string> columns = {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "L", "D", "Y", "power"};
+  for (std::size_t r = 0; r < forces.rows(); ++r) {
+    const std::size_t right = 2 * r, left = 2 * r + 1;
+    ASSERT_EQ(wings.integer(right, "step"), forces.integer(r, "step"));
+    EXPECT_EQ(wings.text(right, "wing"), "right");
+    EXPECT_EQ(wings.text(left, "wing"), "right (mirror)");
+    for (const std::string& c : columns) {
+      const double a = wings.number(right, c), b = wings.number(left, c), total = forces.number(r, c);
+      EXPECT_NEAR(a + b, total, 1e-9 * (std::abs(a) + std::abs(b)) + 1e-15) << c << ", step " << r;
+      const bool odd = c == "Fy" || c == "Mx" || c == "Mz" || c == "Y";  // change sign under y -> -y
+      EXPECT_NEAR(odd ? a + b : a - b, 0.0, 1e-9 * (std::abs(a) + std::abs(b)) + 1e-15) << c << ", step " << r;
+    }
+  }
+  const auto summary = nlohmann::json::parse(std::ifstream(dir.path() / "run/summary.json"));
+  ASSERT_EQ(summary["wings"].size(), 2u);
+  EXPECT_EQ(summary["wings"][1]["name"], "right (mirror)");
+  for (const std::string& c : columns) {
+    const double sum = summary["wings"][0]["mean"][c].get<double>() + summary["wings"][1]["mean"][c].get<double>();
+    EXPECT_NEAR(sum, summary["mean"][c].get<double>(), 1e-12 * summary["rms"][c].get<double>() + 1e-18) << c;
   }
 }
 

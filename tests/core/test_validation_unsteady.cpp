@@ -34,13 +34,11 @@ struct Harmonic {
 
 // A nearly 2-D wing (AR 1e4) oscillating at reduced frequency k = omega b / U (b = 1/2); the last of
 // `cycles` cycles, 40 steps each, is analysed.
-Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4,
-                     LoadsModel loads = LoadsModel::pressure) {
+Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4) {
   const int per_cycle = 40;
   const double omega = 2 * k, period = 2 * M_PI / omega;
   AeroConfig c = symmetric_wing(Planform::rectangle(5000, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
                                 std::move(motion), 0.0, period / per_cycle, per_cycle * cycles, WakeModel::prescribed);
-  c.loads = loads;
   AeroSolver s(c);
   Harmonic h;
   const double qS = 0.5 * c.density * s.reference_area();
@@ -95,33 +93,25 @@ TEST(ValidationUnsteady, LowerAspectRatiosSettleFasterFromAHigherStart) {
   EXPECT_LT(previous_settled, 0.95);  // AR 20 is still well short of steady after 5 chords
 }
 
-TEST(ValidationUnsteady, HeavingLiftThrustAndPowerAgainstTheodorsenAndGarrick) {
+TEST(ValidationUnsteady, HeavingLiftAndPowerAgainstTheodorsenAndGarrick) {
   // Plunge z = h0 sin(w t), h0 = c / 10 (Theodorsen's h = -z, positive down), 12 chordwise panels.
   // Lift (Theodorsen, NACA Report 496): amplitude within 2 % and phase within 1 deg for k <= 0.25 (the
   // long wake panels, U dt = 0.8 c at k = 0.1, cost about 1 %); 5 % and 2 deg up to k = 1, where the
   // apparent-mass lift converges at first order in the chordwise panel size (docs/aero.md;
   // ChordwiseConvergenceAtHighFrequency).
-  // Thrust (Garrick, NACA Report 567, with leading-edge suction): C_T = pi k^2 (h0/b)^2 (F^2 + G^2). The
-  // paper's pressure loads carry no suction, and a plunging flat plate's pressure force is normal to it,
-  // so they make no thrust at all (to round-off); the vortex loads (Kutta-Joukowski force on the bound
-  // segments) carry the suction: within 5 %.
-  // Power input (Garrick): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts along the plate,
-  // normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
+  // Power input (Garrick, NACA Report 567): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts
+  // along the plate, normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
+  // Garrick's thrust needs the vortex loads and is checked through a case file (CaseLoads).
   const double h0 = 0.1;
   for (double k : {0.1, 0.25, 0.5, 1.0}) {
     const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12);
-    const Harmonic v = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12, 4, LoadsModel::vortex);
     // z = h0 sin(w t) = Re(-i h0 e^{i w t}): h/b = i h0 / b.
     const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
     const bool low = k <= 0.25;
     EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
     EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
     const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
-    EXPECT_NEAR(v.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
-    EXPECT_NEAR(h.mean_thrust / ct, 0.0, 1e-12) << "k = " << k;
     EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_LT(v.mean_thrust, h.mean_power);  // propulsive efficiency below 1
   }
 }
 

@@ -15,7 +15,9 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
   c.file = file;
   c.name = top.optional_string("name").value_or(file.stem().string());
   top.optional_string("description");
-  for (const char* section : {"flow", "wing", "lattice", "motion", "wake", "time", "structure", "coupling", "render"}) top.has(section);
+  for (const char* section :
+       {"flow", "wing", "lattice", "loads", "motion", "wake", "time", "structure", "coupling", "render"})
+    top.has(section);
   top.reject_unknown_keys();  // a misspelt section is named before it is reported missing
 
   const TomlSection flow = top.table("flow");
@@ -24,7 +26,11 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
   if (c.wing.symmetric && c.flow.beta != 0)
     flow.fail("beta_deg", "a mirror-symmetric pair needs zero sideslip ([wing] symmetric = true)");
   if (auto lattice = top.optional_table("lattice")) c.lattice = parse_lattice_section(*lattice);
+  if (auto loads = top.optional_table("loads")) c.loads = parse_loads_section(*loads);
   if (auto motion = top.optional_table("motion")) c.motion = parse_motion_section(*motion, dir);
+  if (c.flow.speed == 0 && c.flow.reference_speed == 0 && !c.motion.periodic())
+    flow.fail("speed", "0 (hover) needs a flapping wing, whose mean tip speed scales the coefficients, or "
+                       "[flow] reference_speed");
   if (auto wake = top.optional_table("wake")) c.wake = parse_wake_section(*wake);
   c.time = parse_time_section(top.table("time"), c.motion);
   if (auto structure = top.optional_table("structure")) c.structure = parse_structure_section(*structure, dir);

@@ -59,6 +59,39 @@ void parse_root_angles(const TomlSection& s, const std::filesystem::path& case_d
   m.angles = std::move(k.angles);
 }
 
+// `camber`: a NACA 4-digit mean line by name, or a table {x_c = [...], z_c = [...]}; flat if absent.
+CamberLine parse_camber(const TomlSection& s) {
+  if (!s.has("camber")) return {};
+  if (s.is_string("camber")) return CamberLine::naca(s.string("camber"), s.where("camber"));
+  if (!s.is_table("camber"))
+    s.fail("camber", "expected a NACA 4-digit name (\"naca2412\") or a table {x_c = [...], z_c = [...]}");
+  const TomlSection t = s.table("camber");
+  const std::vector<double> x = t.numbers_or_empty("x_c"), z = t.numbers_or_empty("z_c");
+  t.reject_unknown_keys();
+  if (x.size() != z.size())
+    t.fail("z_c", "expected as many values as x_c (" + std::to_string(x.size()) + "), got " + std::to_string(z.size()));
+  std::vector<Vec2> points;
+  for (std::size_t k = 0; k < x.size(); ++k) points.emplace_back(x[k], z[k]);
+  return CamberLine::table(std::move(points), s.where("camber"));
+}
+
+// `sections = [{y, x_le, z_le, chord, twist_deg}, ...]`: each value checked where it is written; their order
+// by SectionedWing.
+std::vector<WingSection> parse_sections(const TomlSection& s) {
+  std::vector<WingSection> sections;
+  for (const TomlSection& t : s.tables_or_empty("sections")) {
+    WingSection w;
+    w.y = t.number("y");
+    w.x_le = t.number_or("x_le", w.x_le);
+    w.z_le = t.number_or("z_le", w.z_le);
+    w.chord = t.positive("chord", "m");
+    w.twist = t.number_or("twist_deg", 0.0) * kRadPerDeg;
+    t.reject_unknown_keys();
+    sections.push_back(w);
+  }
+  return sections;
+}
+
 }  // namespace
 
 std::filesystem::path resolve_input_path(const TomlSection& section, std::string_view key,
@@ -76,7 +109,9 @@ std::filesystem::path resolve_input_path(const TomlSection& section, std::string
 
 FlowSpec parse_flow_section(const TomlSection& s) {
   FlowSpec f;
-  f.speed = s.positive("speed", "m/s");
+  f.speed = non_negative(s, "speed", "m/s; 0: hover");
+  f.speed_where = s.where("speed");
+  f.reference_speed = s.optional_positive("reference_speed", "m/s").value_or(f.reference_speed);
   f.density = s.optional_positive("density", "kg/m^3").value_or(f.density);
   f.alpha = angle_below_right(s, "alpha_deg");
   f.beta = angle_below_right(s, "beta_deg");
@@ -86,8 +121,16 @@ FlowSpec parse_flow_section(const TomlSection& s) {
 
 WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& case_dir) {
   WingSpec w;
-  w.planform = s.choice_or("planform", kPlanformNames, w.planform);
   w.symmetric = s.boolean_or("symmetric", w.symmetric);
+  w.camber = parse_camber(s);
+  if (s.has("sections")) {
+    for (const char* key : {"planform", "span", "chord", "model"})
+      if (s.has(key)) s.fail(key, "the sections give the wing's shape; remove this key or the sections");
+    w.sections.emplace(parse_sections(s), w.camber, s.where("sections"));
+    s.reject_unknown_keys();
+    return w;
+  }
+  w.planform = s.choice_or("planform", kPlanformNames, w.planform);
   if (w.planform == PlanformKind::Moth) {
     for (const char* key : {"span", "chord"})
       if (s.has(key)) s.fail(key, "the moth planform's size comes from its wing model; remove this key");
@@ -98,6 +141,14 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
   }
   s.reject_unknown_keys();
   return w;
+}
+
+LoadsSpec parse_loads_section(const TomlSection& s) {
+  LoadsSpec l;
+  l.model = s.choice_or("model", kLoadsModelNames, l.model);
+  l.leading_edge = s.optional_choice("leading_edge", kLeadingEdgeNames);
+  s.reject_unknown_keys();
+  return l;
 }
 
 LatticeSpec parse_lattice_section(const TomlSection& s) {

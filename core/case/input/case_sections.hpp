@@ -14,6 +14,7 @@ namespace flapsim {
 FlowSpec parse_flow_section(const TomlSection& flow);
 WingSpec parse_wing_section(const TomlSection& wing, const std::filesystem::path& case_dir);
 LatticeSpec parse_lattice_section(const TomlSection& lattice);
+LoadsSpec parse_loads_section(const TomlSection& loads);
 MotionSpec parse_motion_section(const TomlSection& motion, const std::filesystem::path& case_dir);
 WakeSpec parse_wake_section(const TomlSection& wake);
 TimeSpec parse_time_section(const TomlSection& time, const MotionSpec& motion);

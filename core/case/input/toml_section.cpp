@@ -65,9 +65,14 @@ const toml::node* TomlSection::find(std::string_view key) const {
 bool TomlSection::has(std::string_view key) const { return find(key) != nullptr; }
 
 void TomlSection::fail(std::string_view key, const std::string& problem) const {
+  throw InputError(where(key) + ": " + problem);
+}
+
+std::string TomlSection::where(std::string_view key) const {
   const toml::node* node = table_->get(key);
-  const std::string label = path_.empty() ? std::string(key) : "[" + path_ + "] " + std::string(key);
-  throw InputError(file_, node ? line_of(*node) : line(), label + ": " + problem);
+  const int at = node ? line_of(*node) : line();
+  return file_ + (at > 0 ? ":" + std::to_string(at) : "") + ": " +
+         (path_.empty() ? std::string(key) : "[" + path_ + "] " + std::string(key));
 }
 
 void TomlSection::reject_misspelling_of(std::string_view key) const {
@@ -185,6 +190,25 @@ std::vector<double> TomlSection::numbers_or_empty(std::string_view key) const {
 bool TomlSection::is_table(std::string_view key) const {
   const toml::node* node = find(key);
   return node && node->is_table();
+}
+
+bool TomlSection::is_string(std::string_view key) const {
+  const toml::node* node = find(key);
+  return node && node->is_string();
+}
+
+std::vector<TomlSection> TomlSection::tables_or_empty(std::string_view key) const {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  if (!node->is_array()) fail(key, "expected an array of tables, got " + describe(*node));
+  const std::string dotted = path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  std::vector<TomlSection> out;
+  for (const toml::node& item : *node->as_array()) {
+    if (!item.is_table())
+      fail(key, "expected an array of tables, item " + std::to_string(out.size() + 1) + " is " + describe(item));
+    out.emplace_back(*item.as_table(), file_, dotted + "[" + std::to_string(out.size() + 1) + "]");
+  }
+  return out;
 }
 
 std::optional<TomlSection> TomlSection::optional_table(std::string_view key) const {

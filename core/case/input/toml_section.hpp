@@ -61,6 +61,12 @@ class TomlSection {
   TomlSection table(std::string_view key) const;  // required sub-table
   std::optional<TomlSection> optional_table(std::string_view key) const;
   bool is_table(std::string_view key) const;
+  bool is_string(std::string_view key) const;
+  // An array of tables (inline tables or [[key]]), each named "<path>.<key>[n]" (n from 1); [] if absent.
+  std::vector<TomlSection> tables_or_empty(std::string_view key) const;
+
+  // "<file>:<line of key>: [<section>] <key>": where a value is, for the messages of checks made later.
+  std::string where(std::string_view key) const;
 
   // Throws InputError "<file>:<line of key>: [<section>] <key>: <problem>".
   [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
