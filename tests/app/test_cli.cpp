@@ -151,7 +151,17 @@ std::vector<BadInput> bad_inputs() {
       {"unknown_key", "alpha_deg", "alpah_deg", "", "", "case", "[flow] unknown key 'alpah_deg' (did you mean 'alpha_deg'?)"},
       {"missing_key", "chord = 0.1\n", "", "", "", "case", "[wing] chord: missing required key (expected a positive number, m)"},
       {"wrong_type", "speed = 5.0", "speed = \"fast\"", "", "", "case", "[flow] speed: expected a number, got the string \"fast\""},
-      {"speed", "speed = 5.0", "speed = 0", "", "", "case", "[flow] speed: expected a positive number (m/s), got 0"},
+      {"speed", "speed = 5.0", "speed = -1", "", "", "case", "[flow] speed: expected a non-negative number (m/s; 0: hover), got -1"},
+      {"sections_order", "span = 0.4\nchord = 0.1",
+       "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0.05}, {y = 0.1, chord = 0.05}]", "", "", "case",
+       "[wing] sections: section 3: y = 0.1 is not above the previous section's y = 0.2: y increases strictly from the root"},
+      {"section_chord", "span = 0.4\nchord = 0.1", "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0}]", "", "",
+       "case", "[wing.sections[2]] chord: expected a positive number (m), got 0"},
+      {"camber_name", "symmetric = true", "symmetric = true\ncamber = \"naca24x2\"", "", "", "case",
+       "[wing] camber: unknown camber 'naca24x2': expected a NACA 4-digit name such as \"naca2412\" or a table of (x/c, z/c)"},
+      {"camber_table", "symmetric = true",
+       "symmetric = true\ncamber = {x_c = [0.0, 0.6, 0.5, 1.0], z_c = [0.0, 0.02, 0.02, 0.0]}", "", "", "case",
+       "[wing] camber: camber point 3 (0.5, 0.02): x/c must increase strictly along the table (previous x/c 0.6)"},
       {"density", "alpha_deg = 4.0", "density = -1.2", "", "", "case", "[flow] density: expected a positive number (kg/m^3), got -1.2"},
       {"dt", "steps_per_cycle = 8", "dt = -0.001", "", "", "case", "[time] dt: expected a positive number (s), got -0.001"},
       {"steps", "steps = 12", "steps = 0", "", "", "case", "[time] steps: expected an integer >= 1, got 0"},
@@ -342,19 +352,6 @@ TEST_F(Cli, StructureThatDoesNotCoverThePlanformIsABadCase) {
   ASSERT_EQ(err.size(), 1u) << r.err;
   EXPECT_NE(err[0].find("cover.toml: [coupling] spline: aerodynamic point"), std::string::npos) << err[0];
   EXPECT_NE(err[0].find("the structural model does not cover the aerodynamic planform"), std::string::npos) << err[0];
-  EXPECT_FALSE(fs::exists(out));
-}
-
-TEST_F(Cli, BadWingSectionsAreABadCaseAndNothingIsWritten) {
-  std::string text = kTiny;
-  text.replace(text.find("span = 0.4\nchord = 0.1\n"), 22,
-               "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0.05}, {y = 0.1, chord = 0.05}]\n");
-  const fs::path case_file = write("sections.toml", text), out = dir() / "sections";
-  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
-  EXPECT_EQ(r.status, 2);
-  const auto err = lines_of(r.err);
-  ASSERT_EQ(err.size(), 1u) << r.err;
-  EXPECT_NE(err[0].find("sections.toml:6: [wing] sections: section 3: y = 0.1 is not above"), std::string::npos) << err[0];
   EXPECT_FALSE(fs::exists(out));
 }
 
