@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "core/aero/aero_solver.hpp"
+#include "core/aero/trefftz.hpp"
 
 namespace flapsim::test {
 
@@ -26,6 +28,20 @@ inline AeroConfig symmetric_wing(const Planform& planform, LatticeSpec spec, std
 }
 
 // Runs every step; returns the solver for inspection.
+// Trefftz-plane induced drag (N) of a symmetric solution of one wing: the trailing-edge row's circulation
+// over the full span, the image mirrored.
+inline double symmetric_trefftz_drag(const AeroSolution& s, double density) {
+  const Lattice& l = s.wings[0].lattice;
+  const auto& g = s.wings[0].circulation;
+  const int nc = l.n_chord, ns = l.n_span;
+  std::vector<double> y, gamma;
+  for (int j = ns; j >= 1; --j) y.push_back(-l.ring_corners[l.node(nc, j)].y());
+  for (int j = 0; j <= ns; ++j) y.push_back(l.ring_corners[l.node(nc, j)].y());
+  for (int j = ns - 1; j >= 0; --j) gamma.push_back(g[l.panel(nc - 1, j)]);
+  for (int j = 0; j < ns; ++j) gamma.push_back(g[l.panel(nc - 1, j)]);
+  return trefftz_induced_drag(y, gamma, density);
+}
+
 inline void run(AeroSolver& solver) {
   while (solver.step() < solver.config().steps) {
     solver.solve();

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/aero/classical_theory.hpp"
-#include "core/aero/trefftz.hpp"
 #include "core/geometry/wing_sections.hpp"
 #include "test_aero_cases.hpp"
 
@@ -47,20 +46,6 @@ AeroSolution steady(const Lattice& lattice, double alpha, Loads loads, double re
   return s.solve();
 }
 
-// Trefftz-plane induced drag (N) of a symmetric solution: the trailing-edge row's circulation over the
-// full span, image mirrored.
-double trefftz_drag(const AeroSolution& s) {
-  const Lattice& l = s.wings[0].lattice;
-  const auto& g = s.wings[0].circulation;
-  const int nc = l.n_chord, ns = l.n_span;
-  std::vector<double> y, gamma;
-  for (int j = ns; j >= 1; --j) y.push_back(-l.ring_corners[l.node(nc, j)].y());
-  for (int j = 0; j <= ns; ++j) y.push_back(l.ring_corners[l.node(nc, j)].y());
-  for (int j = ns - 1; j >= 0; --j) gamma.push_back(g[l.panel(nc - 1, j)]);
-  for (int j = 0; j < ns; ++j) gamma.push_back(g[l.panel(nc - 1, j)]);
-  return trefftz_induced_drag(y, gamma, 1.0);
-}
-
 }  // namespace
 
 TEST(ValidationLoads, FlatPlateSuctionIsThinAirfoilTheorys) {
@@ -93,11 +78,11 @@ TEST(ValidationLoads, EllipticWingNearFieldDragWithSuctionIsTrefftzInducedDrag) 
   const Lattice l = make_lattice(Planform::ellipse(M_PI, 1.0, 256), {8, 40, Spacing::Cosine, Spacing::Cosine});
   for (Loads loads : {Loads{LoadsModel::vortex, LeadingEdge::attached}, Loads{LoadsModel::pressure, LeadingEdge::attached}}) {
     const AeroSolution s = steady(l, 4 * kDeg, loads, 0, 20);
-    const double trefftz = trefftz_drag(s);
+    const double trefftz = symmetric_trefftz_drag(s, 1.0);
     EXPECT_NEAR(s.totals.drag / trefftz, 1.0, 0.03) << loads_model_name(loads.model) << ": " << s.totals.drag / trefftz;
   }
   const AeroSolution none = steady(l, 4 * kDeg, {LoadsModel::vortex, LeadingEdge::none}, 0, 20);
-  EXPECT_GT(none.totals.drag / trefftz_drag(none), 3.0);
+  EXPECT_GT(none.totals.drag / symmetric_trefftz_drag(none, 1.0), 3.0);
 }
 
 namespace {
@@ -140,7 +125,7 @@ TEST(ValidationLoads, PolhamusVortexLiftOfDeltaWings) {
     const AeroSolution potential = delta_steady(l, a5, {LoadsModel::pressure, LeadingEdge::none});
     const double qS = 0.5 * ar / 4;  // rho = U = 1, S = root chord x half span
     const double kp = potential.totals.CL / (std::sin(a5) * std::cos(a5) * std::cos(a5));
-    const double ki = trefftz_drag(potential) / qS / (potential.totals.CL * potential.totals.CL);
+    const double ki = symmetric_trefftz_drag(potential, 1.0) / qS / (potential.totals.CL * potential.totals.CL);
     const double kv = (kp - kp * kp * ki) / std::cos(sweep);
     EXPECT_NEAR(kv / M_PI, 1.0, 0.05) << "AR " << ar << ": K_v " << kv;
     // At each measured angle the solver's lift with the vortex lift (pressure loads, leading edge polhamus):

@@ -39,16 +39,7 @@ Steady steady_wing(const Planform& planform, LatticeSpec spec) {
   r.CL = sol.totals.CL;
   r.CL_alpha = r.CL / kAlpha;
   r.aspect_ratio = 4 * half_span * half_span / s.reference_area();
-  // Trefftz plane: the trailing-edge row's circulation over the full span (image mirrored).
-  const Lattice& l = sol.wings[0].lattice;
-  const auto& g = sol.wings[0].circulation;
-  const int nc = l.n_chord, ns = l.n_span;
-  std::vector<double> y, gamma;
-  for (int j = ns; j >= 1; --j) y.push_back(-l.ring_corners[l.node(nc, j)].y());
-  for (int j = 0; j <= ns; ++j) y.push_back(l.ring_corners[l.node(nc, j)].y());
-  for (int j = ns - 1; j >= 0; --j) gamma.push_back(g[l.panel(nc - 1, j)]);
-  for (int j = 0; j < ns; ++j) gamma.push_back(g[l.panel(nc - 1, j)]);
-  r.CDi_trefftz = trefftz_induced_drag(y, gamma, c.density) / (0.5 * c.density * s.reference_area());
+  r.CDi_trefftz = symmetric_trefftz_drag(sol, c.density) / (0.5 * c.density * s.reference_area());
   return r;
 }
 
