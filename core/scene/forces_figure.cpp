@@ -1,11 +1,15 @@
 #include "core/scene/forces_figure.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "core/common/errors.hpp"
 
 namespace flapsim::scene {
 namespace {
+
+constexpr double kDirectionFloor = 0.1;  // of the peak |F|: below it the direction is not drawn
 
 // Run k's line: Okabe & Ito colours, and a style that tells the runs apart without colour.
 struct RunStyle {
@@ -21,6 +25,36 @@ std::vector<double> scaled(const std::vector<double>& v, double factor) {
   std::vector<double> out(v);
   for (double& x : out) x *= factor;
   return out;
+}
+
+// The run's direction as lines: unwrapped (each step the smaller turn, so the angle does not jump by 360°
+// where it passes ±180°) and broken where |F| is below kDirectionFloor of its peak over the beat, where the
+// direction of a vanishing force means nothing. A piece of one point is left out; a run with no piece of
+// two is drawn unbroken.
+std::vector<LineSeries> direction_lines(const ForceHistory& run, const RunStyle& style) {
+  const double peak = *std::max_element(run.magnitude.begin(), run.magnitude.end());
+  std::vector<LineSeries> pieces;
+  auto unwrapped_into = [&](LineSeries& piece, std::size_t k) {
+    double angle = run.direction_deg[k];
+    if (!piece.y.empty()) angle = piece.y.back() + std::remainder(angle - piece.y.back(), 360.0);
+    piece.x.push_back(run.t_over_T[k]);
+    piece.y.push_back(angle);
+  };
+  LineSeries piece{run.name, {}, {}, style.colour, style.line};
+  auto close_piece = [&] {
+    if (piece.x.size() >= 2) pieces.push_back(piece);
+    piece.x.clear(), piece.y.clear();
+  };
+  for (std::size_t k = 0; k < run.t_over_T.size(); ++k) {
+    if (run.magnitude[k] < kDirectionFloor * peak) close_piece();
+    else unwrapped_into(piece, k);
+  }
+  close_piece();
+  if (pieces.empty()) {
+    for (std::size_t k = 0; k < run.t_over_T.size(); ++k) unwrapped_into(piece, k);
+    pieces.push_back(piece);
+  }
+  return pieces;
 }
 
 }  // namespace
@@ -67,7 +101,8 @@ PlotFigure forces_plot(const std::string& title, const std::vector<ForceHistory>
       {"vertical force, +z (mN)", &ForceHistory::vertical, 1e3},
       {"horizontal force, +x aft (mN)", &ForceHistory::horizontal, 1e3},
       {"force magnitude (mN)", &ForceHistory::magnitude, 1e3},
-      {"force direction from forward horizontal (°)", &ForceHistory::direction_deg, 1.0},
+      {"force direction from forward horizontal (°), where |F| ≥ 10 % of its peak",
+       &ForceHistory::direction_deg, 1.0},
   };
   PlotFigure figure{title, {}, true};
   for (const Quantity& q : quantities) {
@@ -80,8 +115,13 @@ PlotFigure forces_plot(const std::string& title, const std::vector<ForceHistory>
                   runs.front().downstroke};
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const RunStyle& style = kRunStyles[k % kRunStyles.size()];
-      plot.series.push_back(
-          {runs[k].name, runs[k].t_over_T, scaled(runs[k].*q.values, q.factor), style.colour, style.line});
+      if (q.values == &ForceHistory::direction_deg) {
+        const std::vector<LineSeries> lines = direction_lines(runs[k], style);
+        plot.series.insert(plot.series.end(), lines.begin(), lines.end());
+      } else {
+        plot.series.push_back(
+            {runs[k].name, runs[k].t_over_T, scaled(runs[k].*q.values, q.factor), style.colour, style.line});
+      }
     }
     figure.plots.push_back(std::move(plot));
   }

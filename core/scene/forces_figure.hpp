@@ -30,8 +30,10 @@ struct ForceHistory {
 // Throws InputError naming the file for a missing column, a bad value or fewer than 2 rows in the beat.
 ForceHistory last_wing_beat(const CsvTable& wing_beat, const std::string& name, double period_s);
 
-// The four stacked plots (forces in mN); the first run's downstroke is shaded. A run without rows is
-// refused when the figure is drawn (check_plot_figure).
+// The four stacked plots (forces in mN); the first run's downstroke is shaded. The direction is unwrapped
+// (no 360° jumps) and left out where |F| is below 10 % of the run's peak, where a vanishing force's
+// direction means nothing: each piece is a series of the run's name (the legend shows it once). A run
+// without rows is refused when the figure is drawn (check_plot_figure).
 PlotFigure forces_plot(const std::string& title, const std::vector<ForceHistory>& runs);
 
 }  // namespace flapsim::scene

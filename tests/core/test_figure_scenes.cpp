@@ -166,6 +166,36 @@ TEST(ForcesFigure, TheLastBeatOfWingBeatCsvWithItsDownstroke) {
   for (const PlotSpec& plot : figure.plots) EXPECT_EQ(plot.x_bands.size(), 2u);  // the downstroke shaded in each
 }
 
+// Each step of the direction is the smaller turn (179 to -175 is +6, not -354), and the line breaks where
+// |F| is below 10 % of the run's peak; a piece of one point is left out, and the legend names the run once.
+TEST(ForcesFigure, TheDirectionIsUnwrappedAndLeftOutWhereTheForceVanishes) {
+  ForceHistory h{"r", {}, {}, {}, {}, {}, {}};
+  const double magnitude[] = {1, 1, 1, 0.05, 1, 1, 1, 0.09, 1};
+  const double direction[] = {170, 179, -175, 0, -170, 175, 100, 0, 30};
+  for (int k = 0; k < 9; ++k) {
+    h.t_over_T.push_back(k / 8.0);
+    h.vertical.push_back(0), h.horizontal.push_back(0);
+    h.magnitude.push_back(magnitude[k]);
+    h.direction_deg.push_back(direction[k]);
+  }
+  const PlotFigure figure = forces_plot("forces", {h});
+  const PlotSpec& plot = figure.plots[3];
+  ASSERT_EQ(plot.series.size(), 2u);
+  EXPECT_EQ(plot.series[0].y, (std::vector<double>{170, 179, 185}));
+  EXPECT_EQ(plot.series[0].x, (std::vector<double>{0, 0.125, 0.25}));
+  EXPECT_EQ(plot.series[1].y, (std::vector<double>{-170, -185, -260}));
+  EXPECT_EQ(plot.series[1].x.front(), 0.5);
+  EXPECT_EQ(legend_entries(figure).size(), 1u);
+  EXPECT_EQ(figure.plots[2].series.size(), 1u);  // the magnitude itself is whole
+
+  // Every piece of one point: the run is drawn unbroken rather than not at all.
+  ForceHistory sparse{"s", {0, 0.25, 0.5, 0.75, 1}, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {1, 0, 1, 0, 1},
+                      {10, 0, 20, 0, 30}, {}};
+  const PlotSpec& whole = forces_plot("forces", {sparse}).plots[3];
+  ASSERT_EQ(whole.series.size(), 1u);
+  EXPECT_EQ(whole.series[0].y.size(), 5u);
+}
+
 TEST(ForcesFigure, BadWingBeatFilesAreRefused) {
   const std::string header = "step,t,phi_deg,stroke,F_vertical,F_horizontal,F_magnitude,F_direction_deg\n";
   EXPECT_THROW(last_wing_beat(CsvTable::parse(header, "empty.csv"), "x", 0.1), InputError);
