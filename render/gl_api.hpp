@@ -26,6 +26,7 @@
   X(BINDSAMPLER, BindSampler)                                     \
   X(BINDTEXTURE, BindTexture)                                     \
   X(BINDVERTEXARRAY, BindVertexArray)                             \
+  X(BLITFRAMEBUFFER, BlitFramebuffer)                             \
   X(BLENDEQUATION, BlendEquation)                                 \
   X(BLENDEQUATIONSEPARATE, BlendEquationSeparate)                 \
   X(BLENDFUNCSEPARATE, BlendFuncSeparate)                         \
@@ -76,6 +77,7 @@
   X(POLYGONMODE, PolygonMode)                                     \
   X(READPIXELS, ReadPixels)                                       \
   X(RENDERBUFFERSTORAGE, RenderbufferStorage)                     \
+  X(RENDERBUFFERSTORAGEMULTISAMPLE, RenderbufferStorageMultisample) \
   X(SCISSOR, Scissor)                                             \
   X(SHADERSOURCE, ShaderSource)                                   \
   X(TEXIMAGE2D, TexImage2D)                                       \
