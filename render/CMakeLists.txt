@@ -18,6 +18,14 @@ set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
   COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/imgui_gl_loader.hpp")
 
+# The fonts of the overlay and the plots (Debian's fonts-dejavu-core), read from these files only, so the
+# same text gives the same pixels everywhere.
+set(FLAPSIM_FONT_SANS "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "DejaVu Sans: text")
+set(FLAPSIM_FONT_MONO "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf" CACHE FILEPATH
+    "DejaVu Sans Mono: the overlay's changing numbers")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ui_fonts.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FLAPSIM_FONT_SANS=\"${FLAPSIM_FONT_SANS}\";FLAPSIM_FONT_MONO=\"${FLAPSIM_FONT_MONO}\"")
+
 file(GLOB FLAPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flapsim_render STATIC ${FLAPSIM_RENDER_SOURCES} ${IMGUI_OPENGL3_BACKEND})
 target_include_directories(flapsim_render PUBLIC ${PROJECT_SOURCE_DIR}

@@ -16,9 +16,10 @@ using namespace flapsim::gl;
 
 namespace {
 constexpr int kMaxSide = 8192;
-}
+constexpr int kSamples = 4;  // per pixel: smooth triangle edges
+}  // namespace
 
-int ui_scale_for(int width, int height) { return scene::ui_scale(width, height); }
+float ui_scale_for(int width, int height) { return static_cast<float>(scene::ui_scale(width, height)); }
 
 void check_image_size(int width, int height, const std::string& what) {
   if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)
@@ -31,13 +32,17 @@ OffscreenRenderer::OffscreenRenderer(GlBackend backend, int width, int height)
     : width_(width), height_(height), ui_scale_(ui_scale_for(width, height)) {
   check_image_size(width, height, "image size");
   context_ = GlContext::create(backend);
-  framebuffer_ = std::make_unique<Framebuffer>(width, height);
+  framebuffer_ = std::make_unique<Framebuffer>(width, height, kSamples);
   painter_ = std::make_unique<ScenePainter>();
   overlay_ = std::make_unique<Overlay>(ui_scale_);
 }
 
 // Members go in reverse order: the GL objects before the context that owns them.
 OffscreenRenderer::~OffscreenRenderer() = default;
+
+int OffscreenRenderer::samples() const { return framebuffer_->samples(); }
+
+const OverlayLayout& OffscreenRenderer::overlay_layout() const { return overlay_->layout(); }
 
 Image OffscreenRenderer::render(const scene::Scene& scene) { return render(scene, {}); }
 
@@ -48,7 +53,7 @@ Image OffscreenRenderer::render(const scene::Scene& scene, const std::function<v
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   const ViewTransform view = view_transform(scene.camera, scene_bounds(scene), width_, height_);
-  painter_->draw(scene, view, height_, static_cast<float>(ui_scale_));
+  painter_->draw(scene, view, height_, ui_scale_);
   glViewport(0, 0, width_, height_);
   overlay_->draw(scene, view, width_, height_);
   if (draw_over) draw_over();

@@ -1,7 +1,8 @@
 // The renderer's entry point: an offscreen GL context, a framebuffer of fixed size, the scene painter
-// and the ImGui overlay; render(scene) gives the image. Sizes the scene gives in pixels (_px, label
-// offsets, fonts) are multiplied by an integer UI scale, max(1, min(width / 640, height / 360)), so a
-// 1280 x 720 figure looks like a 640 x 360 one at twice the resolution.
+// and the ImGui overlay; render(scene) gives the image. The scene is drawn with 4 samples a pixel (fewer
+// if the driver has fewer). Sizes the scene gives in pixels (_px, label offsets, the text) are multiplied
+// by the UI scale, max(1, min(width / 640, height / 360)), so a 1280 x 720 figure looks like a 640 x 360
+// one at twice the resolution.
 //
 // One renderer at a time per process (GlContext::create enforces it): the GL function table and ImGui's
 // current context are global.
@@ -20,14 +21,16 @@ namespace flapsim::render {
 class Framebuffer;
 class ScenePainter;
 class Overlay;
+struct OverlayLayout;
 
-int ui_scale_for(int width, int height);
+float ui_scale_for(int width, int height);
 // Throws InputError naming `what` unless 1 <= width, height <= 8192.
 void check_image_size(int width, int height, const std::string& what);
 
 class OffscreenRenderer {
  public:
-  // Throws InputError if check_image_size fails, GlUnavailable if no context can be made.
+  // Throws InputError if check_image_size fails, GlUnavailable if no context can be made (FontUnavailable,
+  // one, if the overlay's fonts are missing).
   OffscreenRenderer(GlBackend backend, int width, int height);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
@@ -41,10 +44,14 @@ class OffscreenRenderer {
   const GlContext& context() const { return *context_; }
   int width() const { return width_; }
   int height() const { return height_; }
-  int ui_scale() const { return ui_scale_; }
+  float ui_scale() const { return ui_scale_; }
+  int samples() const;  // per pixel, as the driver gave them
+  // Where the overlay put its texts in the last image (render/overlay.hpp).
+  const OverlayLayout& overlay_layout() const;
 
  private:
-  int width_, height_, ui_scale_;
+  int width_, height_;
+  float ui_scale_;
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Framebuffer> framebuffer_;
   std::unique_ptr<ScenePainter> painter_;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/plot_figure.hpp"
+
 namespace flapsim::render {
 namespace {
 
@@ -69,61 +71,12 @@ std::string format_value(double v) {
   return text;
 }
 
-// Text at `at` (its top left) on a light backing, so that it reads over the curves.
-void boxed_text(ImDrawList* list, ImVec2 at, ImU32 colour, const std::string& text) {
+ImageRect text_rect(ImVec2 at, const std::string& text) {
   const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-  list->AddRectFilled(at, ImVec2(at.x + size.x, at.y + size.y), IM_COL32(255, 255, 255, 210));
-  list->AddText(at, colour, text.c_str());
+  return {at.x, at.y, at.x + size.x, at.y + size.y};
 }
 
-// The plot's title, then a framed box `box_height` high (default: down to the window's bottom) as wide
-// as the window with the series as polylines over the data's range (y including 0, a light zero line),
-// the cursor as a vertical line, and inside it the ranges' ends as numbers (y top-left and bottom-left,
-// x bottom-right) and the series' names in their colours (top right).
-void plot_box(const scene::Plot& plot, std::optional<float> box_height, float scale) {
-  ImGui::TextWrapped("%s", plot.title.c_str());
-  const float height = std::max(box_height.value_or(ImGui::GetContentRegionAvail().y), ImGui::GetTextLineHeight());
-  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = 0, y_hi = 0;
-  for (const scene::PlotSeries& s : plot.series) {
-    for (double x : s.x) x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
-    for (double y : s.y) y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
-  }
-  if (!(x_lo < x_hi)) x_lo = 0, x_hi = 1;
-  if (!(y_lo < y_hi)) y_hi = y_lo + 1;
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, height);
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  auto at = [&](double x, double y) {
-    return ImVec2(p.x + static_cast<float>((x - x_lo) / (x_hi - x_lo)) * size.x,
-                  p.y + static_cast<float>((y_hi - y) / (y_hi - y_lo)) * size.y);
-  };
-  ImDrawList* list = ImGui::GetWindowDrawList();
-  list->PushClipRect(p, ImVec2(p.x + size.x, p.y + size.y), true);
-  list->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(255, 255, 255, 255));
-  list->AddLine(at(x_lo, 0), at(x_hi, 0), IM_COL32(190, 190, 190, 255), scale);
-  std::vector<ImVec2> points;
-  for (const scene::PlotSeries& s : plot.series) {
-    points.clear();
-    for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) points.push_back(at(s.x[k], s.y[k]));
-    list->AddPolyline(points.data(), static_cast<int>(points.size()), to_imgui(s.colour), 0, 1.5f * scale);
-  }
-  if (plot.cursor_x) list->AddLine(at(*plot.cursor_x, y_lo), at(*plot.cursor_x, y_hi), IM_COL32(30, 30, 30, 255), scale);
-  const ImU32 number = IM_COL32(90, 90, 90, 255);
-  const float inset = 2 * scale, line = ImGui::GetTextLineHeight();
-  const std::string x_range = format_value(x_lo) + " to " + format_value(x_hi);
-  boxed_text(list, ImVec2(p.x + inset, p.y + scale), number, format_value(y_hi));
-  boxed_text(list, ImVec2(p.x + inset, p.y + size.y - line - scale), number, format_value(y_lo));
-  boxed_text(list, ImVec2(p.x + size.x - inset - ImGui::CalcTextSize(x_range.c_str()).x, p.y + size.y - line - scale),
-             number, x_range);
-  float right = p.x + size.x - inset;
-  for (auto s = plot.series.rbegin(); s != plot.series.rend(); ++s) {
-    right -= ImGui::CalcTextSize(s->name.c_str()).x;
-    boxed_text(list, ImVec2(right, p.y + scale), to_imgui(s->colour), s->name);
-    right -= ImGui::CalcTextSize(" ").x;
-  }
-  list->PopClipRect();
-  list->AddRect(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(60, 60, 60, 255), 0, 0, scale);
-  ImGui::Dummy(size);
-}
+ImVec2 top_left(const ImageRect& r) { return ImVec2(static_cast<float>(r.x0), static_cast<float>(r.y0)); }
 
 // The colour ramp in a box of `size` at the cursor.
 void colour_ramp(const scene::ColourBar& bar, ImVec2 size, float scale) {
@@ -167,7 +120,7 @@ void section_break() {
 // must be for the panel to fit the image's height (Overlay::draw).
 void Overlay::panel_window(const scene::Panel& panel, const scene::ColourBar* bar, bool plot_elsewhere,
                            const PixelRect& viewport) {
-  const float scale = static_cast<float>(ui_scale_);
+  const float scale = ui_scale_;
   const ImGuiIO& io = ImGui::GetIO();
   const ImGuiStyle& style = ImGui::GetStyle();
   const float margin = 8.0f * scale;
@@ -225,7 +178,7 @@ void Overlay::panel_window(const scene::Panel& panel, const scene::ColourBar* ba
   }
   if (panel.plot && !plot_elsewhere) {
     section_break();
-    plot_box(*panel.plot, 90.0f * scale, scale);
+    plot_box(*panel.plot, 90.0f * scale);
   }
   fit_.height = ImGui::GetCursorPosY() - style.ItemSpacing.y + style.WindowPadding.y;
   fit_.overflow = fit_.height - (io.DisplaySize.y - 2 * margin);
@@ -241,23 +194,101 @@ void Overlay::PanelFit::shrink_to_fit() {
   if (overflow > 0 && legend_height > 0) overflow -= legend_height, height -= legend_height, legend_shown = false;
 }
 
-namespace {
+// The plot's title with the series' names in their colours right of it (on a line of their own when they
+// do not fit beside it), then the data box, `box_height` high (default: down to the window's bottom less
+// a line for the x range): the series as polylines over inset_x_range x inset_y_range, a light zero line,
+// the cursor as a vertical line; left of the box the y range's ends (and 0) level with their ticks, under
+// it the x range's ends. No text is inside the box, so none sits on a curve.
+void Overlay::plot_box(const scene::Plot& plot, std::optional<float> box_height) {
+  const float scale = ui_scale_;
+  const float line = ImGui::GetTextLineHeight(), gap = 4.0f * scale, tick = 3.0f * scale;
+  const ImU32 number = IM_COL32(70, 70, 70, 255);
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float width = ImGui::GetContentRegionAvail().x;
+  auto add_text = [&](ImVec2 at, ImU32 colour, const std::string& text) {
+    at = snapped(at.x, at.y);
+    list->AddText(at, colour, text.c_str());
+    layout_.plot_texts.push_back(text_rect(at, text));
+  };
 
-// The plot in its own window filling `area` (fractions of the image) inside a margin, the box taking the
-// height the title leaves.
-void plot_window(const scene::Plot& plot, const scene::Viewport& area, float scale) {
+  // The title row: the names right-aligned, each after a short sample of its line.
+  const float sample = 1.5f * line;
+  float names_width = 0;
+  for (const scene::PlotSeries& s : plot.series) names_width += sample + gap + ImGui::CalcTextSize(s.name.c_str()).x + gap;
+  const float title_width = ImGui::CalcTextSize(plot.title.c_str()).x;
+  const bool own_line = title_width + 2 * gap + names_width > width;
+  add_text(origin, IM_COL32(20, 20, 20, 255), plot.title);
+  float x = origin.x + width - names_width + gap;
+  const float names_y = origin.y + (own_line ? line : 0.0f);
+  for (const scene::PlotSeries& s : plot.series) {
+    list->AddLine(ImVec2(x, names_y + 0.5f * line), ImVec2(x + sample, names_y + 0.5f * line), to_imgui(s.colour), 1.5f * scale);
+    layout_.plot_texts.push_back({x, names_y, x + sample, names_y + line});
+    add_text(ImVec2(x + sample + gap, names_y), to_imgui(s.colour), s.name);
+    x += sample + gap + ImGui::CalcTextSize(s.name.c_str()).x + gap;
+  }
+  const float header = (own_line ? 2.0f : 1.0f) * line + 0.5f * line;  // half a line for the top tick's label
+
+  const scene::AxisRange xr = scene::inset_x_range(plot), yr = scene::inset_y_range(plot);
+  std::vector<double> y_marks = {yr.max, yr.min};
+  if (yr.min < 0 && yr.max > 0) y_marks.push_back(0.0);
+  float gutter = 0;
+  for (double v : y_marks) gutter = std::max(gutter, ImGui::CalcTextSize(format_value(v).c_str()).x);
+  gutter += tick + gap;
+  const float top = origin.y + header;
+  const float height = std::max(box_height.value_or(ImGui::GetContentRegionAvail().y - header - line - 0.25f * line), line);
+  const ImVec2 lo(origin.x + gutter, top), hi(origin.x + width, top + height);
+  auto at = [&](double px, double py) {
+    return ImVec2(lo.x + static_cast<float>((px - xr.min) / (xr.max - xr.min)) * (hi.x - lo.x),
+                  lo.y + static_cast<float>((yr.max - py) / (yr.max - yr.min)) * (hi.y - lo.y));
+  };
+  layout_.plot_box = ImageRect{lo.x, lo.y, hi.x, hi.y};
+
+  list->AddRectFilled(lo, hi, IM_COL32(255, 255, 255, 255));
+  if (yr.min < 0 && yr.max > 0) list->AddLine(at(xr.min, 0), at(xr.max, 0), IM_COL32(200, 200, 200, 255), scale);
+  const float curve_width = 1.5f * scale;
+  // Clipped to the box widened by half a line, so a curve at the range's end is drawn whole.
+  list->PushClipRect(ImVec2(lo.x - curve_width, lo.y - curve_width), ImVec2(hi.x + curve_width, hi.y + curve_width), true);
+  std::vector<ImVec2> points;
+  for (const scene::PlotSeries& s : plot.series) {
+    points.clear();
+    for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) points.push_back(at(s.x[k], s.y[k]));
+    list->AddPolyline(points.data(), static_cast<int>(points.size()), to_imgui(s.colour), 0, curve_width);
+  }
+  if (plot.cursor_x) list->AddLine(at(*plot.cursor_x, yr.min), at(*plot.cursor_x, yr.max), IM_COL32(30, 30, 30, 255), scale);
+  list->PopClipRect();
+  list->AddRect(lo, hi, IM_COL32(60, 60, 60, 255), 0, 0, scale);
+
+  for (double v : y_marks) {
+    const float y = at(xr.min, v).y;
+    list->AddLine(ImVec2(lo.x - tick, y), ImVec2(lo.x, y), IM_COL32(60, 60, 60, 255), scale);
+    const std::string text = format_value(v);
+    add_text(ImVec2(lo.x - tick - gap - ImGui::CalcTextSize(text.c_str()).x, y - 0.5f * line), number, text);
+  }
+  const std::string x_lo = format_value(xr.min), x_hi = format_value(xr.max);
+  const float x_labels = hi.y + 0.25f * line;
+  add_text(ImVec2(lo.x, x_labels), number, x_lo);
+  add_text(ImVec2(hi.x - ImGui::CalcTextSize(x_hi.c_str()).x, x_labels), number, x_hi);
+  ImGui::Dummy(ImVec2(width, header + height + 1.25f * line));
+}
+
+// The plot in its own window filling `area` (fractions of the image) inside a margin.
+void Overlay::plot_window(const scene::Plot& plot, const scene::Viewport& area) {
+  const float scale = ui_scale_;
   const ImGuiIO& io = ImGui::GetIO();
   const float margin = 8.0f * scale;
   const ImVec2 lo(static_cast<float>(area.left) * io.DisplaySize.x + margin, static_cast<float>(area.top) * io.DisplaySize.y + margin);
   const ImVec2 hi(static_cast<float>(area.right) * io.DisplaySize.x - margin, static_cast<float>(area.bottom) * io.DisplaySize.y - margin);
   ImGui::SetNextWindowPos(lo, ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(hi.x - lo.x, hi.y - lo.y), ImGuiCond_Always);
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4.0f * scale, 4.0f * scale));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6.0f * scale, 4.0f * scale));
   ImGui::Begin("##plot", nullptr, kFixedWindow & ~ImGuiWindowFlags_AlwaysAutoResize);
-  plot_box(plot, std::nullopt, scale);
+  plot_box(plot, std::nullopt);
   ImGui::End();
   ImGui::PopStyleVar();
 }
+
+namespace {
 
 void colour_bar_window(const scene::ColourBar& bar, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -274,23 +305,32 @@ void colour_bar_window(const scene::ColourBar& bar, float scale) {
   ImGui::End();
 }
 
+std::string time_text(double t) {
+  char text[48];
+  std::snprintf(text, sizeof text, "t = %.4f s", t);
+  return text;
+}
+
 }  // namespace
 
-Overlay::Overlay(int ui_scale) : ui_scale_(ui_scale) {
+Overlay::Overlay(float ui_scale) : ui_scale_(ui_scale) {
   IMGUI_CHECKVERSION();
   context_ = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
-  ImFontConfig font;
-  font.SizePixels = 13.0f * ui_scale;
-  io.Fonts->AddFontDefault(&font);
+  try {
+    fonts_ = add_ui_fonts(*io.Fonts, 12.0f * ui_scale);
+  } catch (const FontUnavailable&) {
+    ImGui::DestroyContext(context_);
+    throw;
+  }
   ImGui::StyleColorsLight();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 0;
   style.WindowBorderSize = 1;
   style.Colors[ImGuiCol_WindowBg].w = 0.92f;
-  style.ScaleAllSizes(static_cast<float>(ui_scale));
+  style.ScaleAllSizes(ui_scale);
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     ImGui::DestroyContext(context_);
     throw std::runtime_error("Dear ImGui's OpenGL 3 backend did not initialise");
@@ -311,38 +351,62 @@ void Overlay::draw(const scene::Scene& scene, const ViewTransform& view, int wid
   // An auto-sized window measures its contents in one frame and is drawn at that size in the next; the
   // panel leaves out in the second what did not fit in the first.
   fit_ = {};
+  std::vector<ImageRect> label_boxes;
   for (int frame = 0; frame < 2; ++frame) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    build_frame(scene, view);
+    if (frame == 0) label_boxes = place_labels(scene, view);  // text sizes need a frame begun
+    layout_ = {};
+    layout_.labels = label_boxes;
+    build_frame(scene, view, label_boxes);
     ImGui::Render();
     if (frame == 0) fit_.shrink_to_fit();
   }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void Overlay::build_frame(const scene::Scene& scene, const ViewTransform& view) {
-  const float scale = static_cast<float>(ui_scale_);
-  ImDrawList* background = ImGui::GetBackgroundDrawList();
+// Each label's box near its anchor, then the time's in a corner of the view, clear of the drawing and of
+// each other where there is room.
+std::vector<ImageRect> Overlay::place_labels(const scene::Scene& scene, const ViewTransform& view) {
+  std::vector<std::vector<ImageRect>> places;
+  const double gap = 3.0 * ui_scale_;
   for (const scene::Label& label : scene.labels) {
-    const Vec2 at = view.to_image(label.anchor);
     const ImVec2 size = ImGui::CalcTextSize(label.text.c_str());
-    background->AddText(snapped(static_cast<float>(at.x() + scale * label.offset_px.x()) - 0.5f * size.x,
-                                static_cast<float>(at.y() + scale * label.offset_px.y()) - size.y),
-                        to_imgui(label.colour), label.text.c_str());
+    places.push_back(
+        places_around(view.to_image(label.anchor), Vec2(size.x, size.y), double{ui_scale_} * label.offset_px, gap));
   }
   if (scene.time) {
-    char text[48];
-    std::snprintf(text, sizeof text, "t = %.4f s", *scene.time);
-    background->AddText(snapped(view.viewport.x + 8.0f * scale, view.viewport.y + 8.0f * scale),
-                        IM_COL32(30, 30, 30, 255), text);
+    ImGui::PushFont(fonts_.mono);
+    const ImVec2 size = ImGui::CalcTextSize(time_text(*scene.time).c_str());
+    ImGui::PopFont();
+    places.push_back(corners_of(to_rect(view.viewport), Vec2(size.x, size.y), 8.0 * ui_scale_));
+  }
+  if (places.empty()) return {};
+  std::vector<ImageRect> boxes = place_boxes(places, SceneFootprint(scene, view, ui_scale_), to_rect(view.viewport));
+  for (ImageRect& b : boxes) {  // on whole pixels, as the text is drawn crisp there
+    const double dx = std::round(b.x0) - b.x0, dy = std::round(b.y0) - b.y0;
+    b = {b.x0 + dx, b.y0 + dy, b.x1 + dx, b.y1 + dy};
+  }
+  return boxes;
+}
+
+void Overlay::build_frame(const scene::Scene& scene, const ViewTransform& view, const std::vector<ImageRect>& label_boxes) {
+  ImDrawList* background = ImGui::GetBackgroundDrawList();
+  for (std::size_t k = 0; k < scene.labels.size(); ++k) {
+    const ImageRect& box = label_boxes[k];
+    background->AddText(top_left(box), to_imgui(scene.labels[k].colour), scene.labels[k].text.c_str());
+  }
+  if (scene.time) {
+    const ImageRect& box = label_boxes.back();
+    background->AddText(fonts_.mono, fonts_.mono->FontSize, top_left(box), IM_COL32(30, 30, 30, 255),
+                        time_text(*scene.time).c_str());
   }
   const scene::ColourBar* bar = scene.colour_bar && scene.colour_bar->stops.size() >= 2 ? &*scene.colour_bar : nullptr;
   if (scene.panel) {
     panel_window(*scene.panel, bar, scene.plot_area.has_value(), view.viewport);
-    if (scene.panel->plot && scene.plot_area) plot_window(*scene.panel->plot, *scene.plot_area, scale);
+    if (scene.panel->plot && scene.plot_area) plot_window(*scene.panel->plot, *scene.plot_area);
   } else if (bar) {
-    colour_bar_window(*bar, scale);
+    colour_bar_window(*bar, ui_scale_);
   }
 }
 

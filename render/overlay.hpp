@@ -1,37 +1,53 @@
-// The scene's 2-D parts drawn with Dear ImGui over the 3-D image: labels at their anchors' image
-// positions, the panel (title, rows, legend, colour bar, plot) in the top-right corner fitted to the
-// image's height, the plot in the scene's plot area when it has one, the colour bar in the bottom-right
-// corner when there is no panel, and the time in the top-left. No platform backend: the display size and a fixed time step are
-// set by hand, the font is ImGui's built-in ProggyClean and nothing is saved (no imgui.ini), so the same
-// scene gives the same pixels.
+// The scene's 2-D parts drawn with Dear ImGui over the 3-D image: labels near their anchors' image
+// positions, placed so that none covers the drawing or another label (render/label_placement.hpp), the
+// time in a free corner of the view, the panel (title, rows, legend, colour bar, plot) in the top-right
+// corner fitted to the image's height, the plot in the scene's plot area when it has one, the colour bar
+// in the bottom-right corner when there is no panel. Text is anti-aliased DejaVu Sans (the time DejaVu
+// Sans Mono, so its digits do not shift from frame to frame) at 12 px times the UI scale. No platform
+// backend: the display size and a fixed time step are set by hand and nothing is saved (no imgui.ini),
+// so the same scene gives the same pixels.
 #pragma once
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/scene/scene.hpp"
+#include "render/label_placement.hpp"
+#include "render/ui_fonts.hpp"
 #include "render/view_transform.hpp"
 
 struct ImGuiContext;
 
 namespace flapsim::render {
 
+// Where the overlay put its texts in the last image, in image pixels: for tests that nothing overlaps.
+struct OverlayLayout {
+  std::vector<ImageRect> labels;      // the scene's labels in order, then the time when shown
+  std::vector<ImageRect> plot_texts;  // the plot's title, series names and range numbers
+  std::optional<ImageRect> plot_box;  // the plot's data box
+};
+
 class Overlay {
  public:
-  // Needs a current context. The font is ProggyClean at 13 * ui_scale pixels.
-  explicit Overlay(int ui_scale);
+  // Needs a current context. Text is 12 * ui_scale pixels high. Throws FontUnavailable.
+  explicit Overlay(float ui_scale);
   ~Overlay();
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
 
   // Draws into the bound framebuffer, `width` x `height` pixels.
   void draw(const scene::Scene& scene, const ViewTransform& view, int width, int height);
+  const OverlayLayout& layout() const { return layout_; }
 
  private:
-  void build_frame(const scene::Scene& scene, const ViewTransform& view);
+  void build_frame(const scene::Scene& scene, const ViewTransform& view, const std::vector<ImageRect>& label_boxes);
+  std::vector<ImageRect> place_labels(const scene::Scene& scene, const ViewTransform& view);
   void panel_window(const scene::Panel& panel, const scene::ColourBar* bar, bool plot_elsewhere,
                     const PixelRect& viewport);
+  void plot_window(const scene::Plot& plot, const scene::Viewport& area);
+  void plot_box(const scene::Plot& plot, std::optional<float> box_height);
 
   // What the first ImGui frame of an image measures of the panel, so that the second fits it in the
   // image's height: the last rows, then the legend, are left out until it does.
@@ -47,8 +63,10 @@ class Overlay {
   };
 
   ImGuiContext* context_ = nullptr;
-  int ui_scale_;
+  float ui_scale_;
+  UiFonts fonts_;
   PanelFit fit_;
+  OverlayLayout layout_;
 };
 
 }  // namespace flapsim::render

@@ -3,6 +3,7 @@
 // scene is drawn by the OpenGL renderer, a plot by Cairo (render/plot/). Every option is checked before
 // any work; the files go through one StagedOutput, so a failure part-way leaves DIR as it was.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -96,7 +97,7 @@ int draw_figures(const FiguresRequest& request) {
     std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer.context().description().c_str());
     const auto& figures = figure_registry();
     const render::ContactSheetLayout layout = render::contact_sheet_layout(static_cast<int>(figures.size()), size.first,
-                                                                           size.second, 22 * renderer.ui_scale());
+                                                                           size.second, static_cast<int>(std::lround(22 * renderer.ui_scale())));
     std::vector<render::Image> thumbnails;
     std::vector<std::string> names;
     for (std::size_t k = 0; k < figures.size(); ++k) {

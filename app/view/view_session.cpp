@@ -28,7 +28,8 @@ bool ready(const std::shared_future<std::shared_ptr<const ModeSet>>& f) {
 
 ViewSession::ViewSession(CaseSpec base, const ViewOptions& options)
     : base_(std::move(base)), spec_(base_), options_(options), renderer_(options.backend, options.width, options.height),
-      panels_(options.width, options.height, renderer_.ui_scale()), painter_(panels_.context()) {
+      panels_(options.width, options.height, static_cast<int>(renderer_.ui_scale())),  // whole steps: a bitmap font
+      painter_(panels_.context()) {
   base_parameters_ = parameters_of(base_);
   available_ = availability_of(base_);
   state_.parameters = base_parameters_;

@@ -134,4 +134,20 @@ std::vector<const LineSeries*> legend_entries(const PlotFigure& figure) {
   return entries;
 }
 
+AxisRange inset_x_range(const Plot& plot) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const PlotSeries& s : plot.series)
+    for (double x : s.x)
+      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  return hi > lo ? AxisRange{lo, hi} : AxisRange{0, 1};
+}
+
+AxisRange inset_y_range(const Plot& plot) {
+  double lo = 0, hi = 0;
+  for (const PlotSeries& s : plot.series)
+    for (double y : s.y)
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+  return hi > lo ? nice_range(lo, hi, 4) : AxisRange{0, 1};
+}
+
 }  // namespace flapsim::scene

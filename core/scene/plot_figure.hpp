@@ -70,6 +70,11 @@ AxisRange shared_x_range(const PlotFigure& figure);
 // The y range of a plot: its y_range, or else its data widened to whole ticks of at most `max_intervals`.
 AxisRange y_range_of(const PlotSpec& plot, int max_intervals);
 
+// The ranges of an overlay's small plot (Plot, scene.hpp): x the series' data, y their values and 0
+// widened to whole ticks of at most 4 intervals, so every curve is inside the box. [0, 1] when empty.
+AxisRange inset_x_range(const Plot& plot);
+AxisRange inset_y_range(const Plot& plot);
+
 // A legend's entries: the first series of each name, in drawing order (pointers into `figure`).
 std::vector<const LineSeries*> legend_entries(const PlotFigure& figure);
 

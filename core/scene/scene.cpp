@@ -4,7 +4,7 @@
 
 namespace flapsim::scene {
 
-int ui_scale(int width, int height) { return std::max(1, std::min(width / 640, height / 360)); }
+double ui_scale(int width, int height) { return std::max(1.0, std::min(width / 640.0, height / 360.0)); }
 
 void Bounds::add(const Vec3& p) {
   if (empty()) {

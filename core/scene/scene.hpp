@@ -2,7 +2,7 @@
 // Scene builders (core/scene/*_scene.hpp) turn models and snapshots into a Scene; render/ draws it. The
 // split follows MuJoCo's mjv_updateScene -> mjvScene -> mjr_render and Box2D's debug-draw callbacks.
 // Positions are in the builder's world frame (m). Sizes marked _px are pixels at UI scale 1; the renderer
-// multiplies them by an integer scale that grows with the image size (render/offscreen_renderer.hpp).
+// multiplies them by a scale that grows with the image size (ui_scale below).
 #pragma once
 
 #include <optional>
@@ -128,9 +128,9 @@ struct Scene {
   std::size_t triangle_count() const { return triangles.size() / 3; }
 };
 
-// The integer factor the renderer multiplies pixel sizes by: 1280 x 720 looks like 640 x 360 at twice
-// the resolution, and the bitmap font stays crisp.
-int ui_scale(int width, int height);
+// The factor the renderer multiplies pixel sizes (and the 12 px text) by: min(width / 640, height / 360),
+// at least 1, so 1280 x 720 looks like 640 x 360 at twice the resolution and 960 x 540 at one and a half.
+double ui_scale(int width, int height);
 
 // Axis-aligned bounds of a set of positions; empty() until one is added.
 struct Bounds {

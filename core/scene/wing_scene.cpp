@@ -14,15 +14,16 @@ namespace {
 
 namespace style {
 constexpr Colour plain_wing{0.80f, 0.78f, 0.70f, 1.0f};  // no field
-constexpr Colour wireframe{0.25f, 0.25f, 0.25f, 1.0f};
+constexpr Colour wireframe{0.25f, 0.25f, 0.25f, 0.45f};
 constexpr Colour body{0.55f, 0.45f, 0.35f, 1.0f};
 constexpr Colour annotation{0.15f, 0.15f, 0.15f, 1.0f};
 constexpr Colour freestream{0.00f, 0.45f, 0.70f, 1.0f};
-constexpr Colour vein{0.30f, 0.17f, 0.05f, 1.0f};
-constexpr Colour node{0.05f, 0.05f, 0.05f, 1.0f};
+// Veins and nodes thin and translucent, so the field on the wing reads beneath them.
+constexpr Colour vein{0.30f, 0.17f, 0.05f, 0.55f};
+constexpr Colour node{0.05f, 0.05f, 0.05f, 0.5f};
 constexpr float wireframe_px = 1.0f;
-constexpr float vein_px = 2.0f;
-constexpr float node_px = 2.5f;  // small: 61 nodes a wing crowd a wing seen from afar
+constexpr float vein_px = 1.0f;
+constexpr float node_px = 2.0f;  // small: 61 nodes a wing crowd a wing seen from afar
 constexpr float wake_px = 1.5f;
 constexpr float arrow_px = 2.0f;
 constexpr float wake_quad_alpha = 0.35f;
@@ -151,8 +152,8 @@ double semispan(const WingSnapshot& w) {
 }
 
 // An x, y, z triad ahead of the root and the freestream arrow ahead of the right wing's mid-span; returns
-// their bounds (segments and labels' anchors), which the camera frames too.
-Bounds add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSceneOptions& options) {
+// their segments' ends and labels' anchors, which the camera frames too.
+Framing add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSceneOptions& options) {
   const std::size_t first_segment = scene.segments.size(), first_label = scene.labels.size();
   const WingSnapshot& w = snapshot.wings.front();
   const double s = semispan(w);
@@ -173,42 +174,13 @@ Bounds add_annotations(Scene& scene, const AeroSnapshot& snapshot, const WingSce
     add_arrow(scene, start, start + 0.4 * s * direction, style::freestream, style::arrow_px);
     scene.labels.push_back({start, format("U = %.3g m/s", speed), style::freestream, {0, -4}});
   }
-  Bounds b;
-  for (std::size_t k = first_segment; k < scene.segments.size(); ++k) b.add(scene.segments[k].from), b.add(scene.segments[k].to);
-  for (std::size_t k = first_label; k < scene.labels.size(); ++k) b.add(scene.labels[k].anchor);
-  return b;
+  Framing f;
+  for (std::size_t k = first_segment; k < scene.segments.size(); ++k) f.add(scene.segments[k].from), f.add(scene.segments[k].to);
+  for (std::size_t k = first_label; k < scene.labels.size(); ++k) f.add(scene.labels[k].anchor);
+  return f;
 }
 
 }  // namespace
-
-// Looks at the centre of `framing` from the orbit's direction, just far enough (times its distance) that
-// every corner of the bounds is inside the field of view (vertical fov_y, horizontal from the aspect).
-Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspect, const Viewport& viewport) {
-  Camera c;
-  c.projection = Projection::Perspective;
-  c.fov_y = 0.6;
-  c.viewport = viewport;
-  const double ce = std::cos(orbit.elevation), se = std::sin(orbit.elevation);
-  const double ca = std::cos(orbit.azimuth), sa = std::sin(orbit.azimuth);
-  const Vec3 to_eye(-ce * ca, ce * sa, se);
-  // Looking straight down (or up) the up vector is the moth's forward direction (-x at azimuth 0).
-  c.up = std::abs(ce) < 1e-6 ? Vec3(-ca, sa, 0) : Vec3::UnitZ();
-  const Vec3 right = (-to_eye).cross(c.up).normalized(), up = right.cross(-to_eye);
-  const double tan_y = std::tan(0.5 * c.fov_y);
-  const double tan_x = tan_y * aspect * (viewport.right - viewport.left) / (viewport.bottom - viewport.top);
-  const Vec3 centre = framing.centre();
-  double fit = 0;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 p(k & 1 ? framing.hi.x() : framing.lo.x(), k & 2 ? framing.hi.y() : framing.lo.y(),
-                 k & 4 ? framing.hi.z() : framing.lo.z());
-    const Vec3 d = p - centre;
-    fit = std::max({fit, d.dot(to_eye) + std::abs(d.dot(right)) / tan_x, d.dot(to_eye) + std::abs(d.dot(up)) / tan_y});
-  }
-  const double distance = 1.05 * orbit.distance * std::max(fit, 1e-6);
-  c.target = centre;
-  c.eye = centre + distance * to_eye;
-  return c;
-}
 
 namespace {
 
@@ -220,9 +192,9 @@ std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingScene
   if (structure && options.nodes) entries.push_back({K::Point, "structural nodes", style::node, style::node_px, Marker::Disc});
   const ColourMap wake = ColourMap::diverging(scales.wake);
   if (options.wake_lines || options.wake_quads) {
-    entries.push_back({K::Line, format("wake circulation -%.3g m^2/s", scales.wake), wake(-scales.wake), style::wake_px,
+    entries.push_back({K::Line, format("wake circulation −%.3g m²/s", scales.wake), wake(-scales.wake), style::wake_px,
                        Marker::Disc});
-    entries.push_back({K::Line, format("wake circulation +%.3g m^2/s", scales.wake), wake(scales.wake), style::wake_px,
+    entries.push_back({K::Line, format("wake circulation +%.3g m²/s", scales.wake), wake(scales.wake), style::wake_px,
                        Marker::Disc});
   }
   if (options.body) entries.push_back({K::Fill, "body", style::body, 0, Marker::Disc});
@@ -248,8 +220,8 @@ std::vector<double> field_values(const WingSnapshot& wing, WingField field) {
 
 std::string field_title(WingField field) {
   switch (field) {
-    case WingField::DeltaCp: return "Delta Cp (lower - upper)";
-    case WingField::Circulation: return "circulation (m^2/s)";
+    case WingField::DeltaCp: return "ΔCp (lower − upper)";
+    case WingField::Circulation: return "circulation Γ (m²/s)";
     case WingField::Deflection: return "deflection (mm)";
     case WingField::None: return "";
   }
@@ -264,7 +236,10 @@ void WingSceneScaler::add(const AeroSnapshot& snapshot) {
     const std::vector<double> v = field_values(w, field_);
     field_values_.insert(field_values_.end(), v.begin(), v.end());
     for (double g : w.wake_circulation) wake_magnitudes_.push_back(std::abs(g));
-    for (const Vec3& p : w.corners) wings_.add(p);
+    const Grid g{w.corners, w.n_chord, w.n_span};
+    for (int i = 0; i <= w.n_chord; ++i)
+      for (int j = 0; j <= w.n_span; ++j)
+        if (i == 0 || i == w.n_chord || j == 0 || j == w.n_span) wings_.add(g.at(i, j));
     wake_nodes_.insert(wake_nodes_.end(), w.wake_nodes.begin(), w.wake_nodes.end());
   }
 }
@@ -279,7 +254,8 @@ WingSceneScales WingSceneScaler::scales() const {
       for (int a = 0; a < 3; ++a) axes[a].push_back(p[a]);
     Vec3 lo, hi;
     for (int a = 0; a < 3; ++a) lo[a] = quantile(axes[a], 0.25), hi[a] = quantile(axes[a], 0.75);
-    s.framing.add(lo), s.framing.add(hi);
+    for (const Vec3& p : wake_nodes_)
+      if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) s.framing.add(p);
   }
   std::vector<double> field = field_values_, wake = wake_magnitudes_;
   if (!field.empty()) s.field = {quantile(field, 0.01), quantile(field, 0.99)};
@@ -297,11 +273,11 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   for (const WingSnapshot& w : snapshot.wings) add_structure(scene, w, options);
   for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
   if (options.body) add_body(scene, snapshot);
-  Bounds framing = scales.framing;
+  Framing framing = scales.framing;
   framing.add(add_annotations(scene, snapshot, options));
 
   if (options.field != WingField::None) scene.colour_bar = field_map.bar(field_title(options.field));
-  else if (options.wake_lines || options.wake_quads) scene.colour_bar = wake_map.bar("wake circulation (m^2/s)");
+  else if (options.wake_lines || options.wake_quads) scene.colour_bar = wake_map.bar("wake circulation Γ (m²/s)");
   scene.time = snapshot.time;
   Viewport viewport;
   if (options.panel) {

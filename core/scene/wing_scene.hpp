@@ -16,6 +16,7 @@
 #include "core/aero/snapshot.hpp"
 #include "core/output/view_spec.hpp"
 #include "core/scene/colour_map.hpp"
+#include "core/scene/orbit_camera.hpp"
 #include "core/scene/scene.hpp"
 
 namespace flapsim::scene {
@@ -43,23 +44,20 @@ struct WingSceneOptions {
 constexpr double kViewShareBesidePanel = 0.56;
 constexpr double kPlotStripPx = 130;
 
-// Looks at the centre of `framing` from the orbit's direction, just far enough (times its distance) that
-// every corner of the bounds is inside the field of view (vertical fov_y, horizontal from the aspect).
-Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspect, const Viewport& viewport);
-
 // Colour ranges and the camera's framing of a whole animation.
 struct WingSceneScales {
   ColourRange field;  // of the options' field, in its display unit (Delta Cp; m^2/s; mm)
   double wake = 1;    // wake circulation limit, m^2/s: the diverging map spans [-wake, wake]
-  Bounds framing;     // the wings of every frame and the bulk of the last frame's wake
+  Framing framing;    // the wings' outlines in every frame and the bulk of the last frame's wake
 };
 
 // Gathers the scales from the frames of an animation, in order. Ranges are the 1st to 99th percentile
 // of the field over every panel of every frame (the impulsive start's spike would otherwise wash out
 // the rest) and the 99th percentile of |circulation| over the last frame's wake (a shed ring keeps its
-// circulation, so the last wake holds every value shed). The framing holds the wings' corners in every
-// frame and, per axis, the middle half (quartile to quartile) of the last frame's wake nodes: the wing stays large
-// and in view all the beat, while the far wake (and the odd node flung out by the roll-up) may leave it.
+// circulation, so the last wake holds every value shed). The framing holds the wings' outline corners in
+// every frame and the last frame's wake nodes inside the middle half (quartile to quartile, per axis) of
+// them: the wing stays large and in view all the beat, while the far wake (and the odd node flung out by
+// the roll-up) may leave it.
 class WingSceneScaler {
  public:
   explicit WingSceneScaler(WingField field) : field_(field) {}
@@ -71,7 +69,7 @@ class WingSceneScaler {
   std::vector<double> field_values_;
   std::vector<double> wake_magnitudes_;  // of the last frame
   std::vector<Vec3> wake_nodes_;         // of the last frame
-  Bounds wings_;                         // of every frame
+  Framing wings_;                        // the outline corners of every frame
   bool any_ = false;
 };
 

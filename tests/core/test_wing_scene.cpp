@@ -117,7 +117,7 @@ TEST(WingScene, FramingHoldsEveryFramesWingsAndTheBulkOfTheWake) {
   WingSceneScaler scaler(WingField::DeltaCp);
   scaler.add(first);
   scaler.add(last);
-  const Bounds f = scaler.scales().framing;
+  const Bounds f = scaler.scales().framing.bounds();
   EXPECT_DOUBLE_EQ(f.hi.z(), 0.01);  // the first frame's wings
   EXPECT_DOUBLE_EQ(f.lo.z(), -0.002);  // 24 wake nodes, 8 at each z: the first quartile (rank 6) is the lowest
   EXPECT_DOUBLE_EQ(f.lo.x(), 0.0);
@@ -146,7 +146,7 @@ TEST(WingScene, PanelsAndWakeLinesAreColouredByTheirCirculation) {
   EXPECT_TRUE(same(scene.segments[wake_start + 2 * kSpan].colour, wake(-0.2)));   // the oldest edge
   ASSERT_TRUE(scene.colour_bar);
   EXPECT_DOUBLE_EQ(scene.colour_bar->min, -0.5);
-  EXPECT_EQ(scene.colour_bar->title, "circulation (m^2/s)");
+  EXPECT_EQ(scene.colour_bar->title, "circulation Γ (m²/s)");
 }
 
 TEST(WingScene, ScalesAreFixedOverAnAnimation) {
@@ -163,7 +163,7 @@ TEST(WingScene, ScalesAreFixedOverAnAnimation) {
   EXPECT_DOUBLE_EQ(s.field.lo, -1.0);  // Delta Cp = -1 + i + j over 0 <= i < 2, 0 <= j < 3
   EXPECT_DOUBLE_EQ(s.field.hi, 2.0);
   EXPECT_DOUBLE_EQ(s.wake, 0.6);        // the last frame's wake
-  EXPECT_DOUBLE_EQ(s.framing.hi.x(), 1.045);
+  EXPECT_DOUBLE_EQ(s.framing.bounds().hi.x(), 1.045);
   // Every frame drawn with these scales has the same camera.
   const Scene a = wing_scene(first, WingSceneOptions{}, s), b = wing_scene(last, WingSceneOptions{}, s);
   EXPECT_EQ(a.camera.eye, b.camera.eye);
@@ -182,26 +182,30 @@ TEST(WingScene, ARigidWingsDeflectionIsZero) {
 TEST(WingScene, CameraPresetsLookFromWhereTheySay) {
   const AeroSnapshot s = two_wing_snapshot();
   WingSceneScales scales = scales_for(s, WingField::None);
+  const Bounds framed = scales.framing.bounds();
   WingSceneOptions o = bare(WingField::None);  // the axes and arrow would widen the framing
+  auto looking = [](const Camera& c) { return Vec3((c.target - c.eye).normalized()); };
   o.camera = camera_preset("front", "--camera");
   Camera c = wing_scene(s, o, scales).camera;
-  EXPECT_LT(c.eye.x(), scales.framing.lo.x());  // from ahead
-  EXPECT_NEAR(c.eye.y(), scales.framing.centre().y(), 1e-12);
-  EXPECT_NEAR(c.eye.z(), scales.framing.centre().z(), 1e-12);
+  EXPECT_LT(c.eye.x(), framed.lo.x());  // from ahead
+  EXPECT_NEAR((looking(c) - Vec3::UnitX()).norm(), 0.0, 1e-12);  // straight aft
+  EXPECT_NEAR(c.target.y(), 0.0, 1e-9);  // the pair is symmetric about y = 0
 
   o.camera = camera_preset("front_underside", "--camera");
   c = wing_scene(s, o, scales).camera;
-  EXPECT_LT(c.eye.x(), scales.framing.lo.x());
-  EXPECT_LT(c.eye.z(), scales.framing.lo.z());  // from below
+  EXPECT_LT(c.eye.x(), framed.lo.x());
+  EXPECT_LT(c.eye.z(), framed.lo.z());  // from below
 
   o.camera = camera_preset("top", "--camera");
   c = wing_scene(s, o, scales).camera;
-  EXPECT_GT(c.eye.z(), scales.framing.hi.z());
+  EXPECT_GT(c.eye.z(), framed.hi.z());
+  EXPECT_NEAR((looking(c) + Vec3::UnitZ()).norm(), 0.0, 1e-12);
   EXPECT_EQ(c.up, Vec3(-1, 0, 0));  // the head up the image
 
   const double fit = (c.eye - c.target).norm();
   o.camera.distance = 2.0;
-  EXPECT_NEAR((wing_scene(s, o, scales).camera.eye - c.target).norm(), 2.0 * fit, 1e-12);
+  const Camera far = wing_scene(s, o, scales).camera;
+  EXPECT_NEAR((far.eye - far.target).norm(), 2.0 * fit, 1e-12);
 }
 
 TEST(WingScene, UnknownPresetsAndFieldsNameTheValidOnes) {

@@ -89,10 +89,11 @@ TEST(ViewTransform, PerspectiveCentresTheTargetAndShrinksWithDistance) {
   expect_pixel(t.to_image({0, 1, 0}), 50, 25);  // y up the image: 1 of 2 half-heights above the centre
 }
 
-TEST(UiScale, GrowsInWholeStepsWithTheImage) {
-  EXPECT_EQ(render::ui_scale_for(320, 240), 1);
-  EXPECT_EQ(render::ui_scale_for(640, 360), 1);
-  EXPECT_EQ(render::ui_scale_for(1280, 720), 2);
-  EXPECT_EQ(render::ui_scale_for(1280, 400), 1);  // the smaller ratio wins
-  EXPECT_EQ(render::ui_scale_for(3840, 2160), 6);
+TEST(UiScale, FollowsTheImageFrom640x360Up) {
+  EXPECT_FLOAT_EQ(render::ui_scale_for(320, 240), 1.0f);  // never below 1
+  EXPECT_FLOAT_EQ(render::ui_scale_for(640, 360), 1.0f);
+  EXPECT_FLOAT_EQ(render::ui_scale_for(960, 540), 1.5f);
+  EXPECT_FLOAT_EQ(render::ui_scale_for(1280, 720), 2.0f);
+  EXPECT_FLOAT_EQ(render::ui_scale_for(1280, 540), 1.5f);  // the smaller ratio wins
+  EXPECT_FLOAT_EQ(render::ui_scale_for(3840, 2160), 6.0f);
 }

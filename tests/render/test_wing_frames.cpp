@@ -1,10 +1,15 @@
-// Image regression tests of the wing-and-wake frames at 320 x 180 (UI scale 1): the wake figure (Fig. 5)
-// and a mid-run frame of `flapsim render` with its veins, panel and force history, both from the shipped forced
-// moth case on a coarse lattice and time step so they run in seconds.
+// The wing-and-wake frames at 640 x 360, 1280 x 720 and 2560 x 1440 (UI scale 1, 2 and 4): the wake figure
+// (Fig. 5) and a mid-run frame of `flapsim render` with its veins, panel and force history, from the
+// shipped forced moth case on a coarse lattice and time step so they run in seconds. Each is compared with
+// its reference in captures/, and its layout is checked against its own pixels: the frame is drawn once
+// whole and once with the scene's 3-D part alone, and no label (nor the time) may cover a drawn pixel of
+// the scene or another label, every pixel the overlay adds to the view must lie in a label's box, and the
+// force plot's texts stay off its data box.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
+#include <string>
 
 #include "app/figure_scenes.hpp"
 #include "core/case/case_panel.hpp"
@@ -12,7 +17,9 @@
 #include "core/io/staged_output.hpp"
 #include "core/scene/force_history.hpp"
 #include "core/scene/wing_scene.hpp"
+#include "render/label_placement.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "render/overlay.hpp"
 #include "tests/render/capture_check.hpp"
 #include "tests/support/coarse_moth_case.hpp"
 
@@ -21,31 +28,15 @@ using namespace flapsim::test_support;
 
 namespace {
 
-constexpr int kWidth = 320, kHeight = 180;
-
-class WingFrames : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    renderer_ = std::make_unique<render::OffscreenRenderer>(render::GlBackend::Auto, kWidth, kHeight);
-  }
-  static void TearDownTestSuite() { renderer_.reset(); }
-  static render::OffscreenRenderer& renderer() { return *renderer_; }
-
- private:
-  static inline std::unique_ptr<render::OffscreenRenderer> renderer_;
+struct Size {
+  int width, height;
+  std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
 };
 
-}  // namespace
-
-TEST_F(WingFrames, WakeFigureAfterOneBeat) {
-  const scene::Scene s = app::wake_figure_scene(coarse_forced_moth(), kWidth, kHeight);
-  EXPECT_TRUE(matches_capture(renderer().render(s), "wake_figure_moth", renderer().context().description()));
-}
-
-// Step 12 of 17 (three quarters of the beat) of the case run as `flapsim render` runs it, Delta Cp on the
+// Step 12 of 17 (three quarters of the beat) of the case run as `flapsim render` runs it, ΔCp on the
 // wings with their veins and structural nodes, the iso camera, the panel with the case's rows and the
 // force history up to the end of the beat with the cursor at step 12.
-TEST_F(WingFrames, MidRunFrameWithPanels) {
+scene::Scene mid_run_frame(const Size& size) {
   CaseSpec spec = coarse_forced_moth();
   const int shown = 12;
   spec.time.steps = 17;
@@ -57,15 +48,113 @@ TEST_F(WingFrames, MidRunFrameWithPanels) {
   std::random_device rd;  // the run's files are staged and never committed: nothing stays
   StagedOutput out(std::filesystem::temp_directory_path() / ("flapsim-wing-frame-" + std::to_string(rd())));
   const RunSummary summary = run.run(out, run_options);
-  ASSERT_EQ(frames.size(), 17u);
-  ASSERT_TRUE(frames[shown].wings.front().structure);
+  EXPECT_EQ(frames.size(), 17u);
+  EXPECT_TRUE(frames[shown].wings.front().structure);
   scene::WingSceneOptions options;
-  options.width_px = kWidth, options.height_px = kHeight;
+  options.width_px = size.width, options.height_px = size.height;
   options.freestream = run.solver().config().freestream.velocity();
   options.panel = scene::Panel{spec.name, case_panel_rows(spec), {}, scene::force_history_plot(summary.rows)};
   options.panel->plot->cursor_x = frames[shown].time;
   scene::WingSceneScaler scaler(options.field);
   for (const AeroSnapshot& f : frames) scaler.add(f);
-  const scene::Scene s = scene::wing_scene(frames[shown], options, scaler.scales());
-  EXPECT_TRUE(matches_capture(renderer().render(s), "wing_frame_moth", renderer().context().description()));
+  return scene::wing_scene(frames[shown], options, scaler.scales());
 }
+
+// The scene's 3-D part alone, drawn by the same camera: no label text, time, panel or colour bar.
+scene::Scene drawing_of(scene::Scene s) {
+  for (scene::Label& l : s.labels) l.text.clear();  // the anchors stay: the depth range is the same
+  s.time.reset();
+  s.panel.reset();
+  s.colour_bar.reset();
+  s.plot_area.reset();
+  return s;
+}
+
+bool differs(const std::uint8_t* a, const std::uint8_t* b) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(a[c]) - int(b[c])) > 24) return true;
+  return false;
+}
+
+// The pixels of `image` inside `box` that differ from `colour`.
+int pixels_unlike(const render::Image& image, const render::ImageRect& box, const std::uint8_t* colour) {
+  int n = 0;
+  for (int y = std::max(0, int(std::floor(box.y0))); y < std::min(image.height, int(std::ceil(box.y1))); ++y)
+    for (int x = std::max(0, int(std::floor(box.x0))); x < std::min(image.width, int(std::ceil(box.x1))); ++x)
+      n += differs(image.pixel(x, y), colour);
+  return n;
+}
+
+void expect_texts_clear(render::OffscreenRenderer& renderer, const scene::Scene& s, const std::string& name) {
+  const render::Image whole = renderer.render(s);
+  const render::OverlayLayout layout = renderer.overlay_layout();
+  const render::Image drawing = renderer.render(drawing_of(s));
+  const render::ViewTransform view = render::view_transform(s.camera, scene::scene_bounds(s), whole.width, whole.height);
+  const render::ImageRect viewport = render::to_rect(view.viewport);
+  const std::uint8_t background[3] = {255, 255, 255};
+  ASSERT_EQ(layout.labels.size(), s.labels.size() + (s.time ? 1 : 0)) << name;
+  for (std::size_t k = 0; k < layout.labels.size(); ++k) {
+    const render::ImageRect& box = layout.labels[k];
+    const std::string what = name + ": " + (k < s.labels.size() ? "label '" + s.labels[k].text + "'" : "the time");
+    EXPECT_TRUE(viewport.contains(box)) << what;
+    EXPECT_EQ(pixels_unlike(drawing, box, background), 0) << what << " covers the drawing";
+    for (std::size_t j = 0; j < k; ++j) EXPECT_FALSE(box.overlaps(layout.labels[j])) << what << " meets box " << j;
+  }
+  // Everything the overlay adds to the view is text in those boxes.
+  int stray = 0;
+  for (int y = view.viewport.y; y < view.viewport.y + view.viewport.height; ++y)
+    for (int x = view.viewport.x; x < view.viewport.x + view.viewport.width; ++x) {
+      if (!differs(whole.pixel(x, y), drawing.pixel(x, y))) continue;
+      const bool boxed = std::any_of(layout.labels.begin(), layout.labels.end(), [&](const render::ImageRect& b) {
+        return b.grown(1.0).contains({x + 0.5, y + 0.5, x + 0.5, y + 0.5});
+      });
+      stray += !boxed;
+    }
+  EXPECT_EQ(stray, 0) << name << ": overlay pixels outside every label's box";
+  if (!s.plot_area) return;
+  ASSERT_TRUE(layout.plot_box) << name;
+  const render::ImageRect curves = layout.plot_box->grown(1.5 * renderer.ui_scale());
+  for (std::size_t k = 0; k < layout.plot_texts.size(); ++k) {
+    EXPECT_FALSE(layout.plot_texts[k].overlaps(curves)) << name << ": plot text " << k << " on the curves";
+    for (std::size_t j = 0; j < k; ++j) EXPECT_FALSE(layout.plot_texts[k].overlaps(layout.plot_texts[j])) << name;
+  }
+}
+
+// The share of the viewport's width and height spanned by the drawn (non-background) pixels.
+std::pair<double, double> drawn_span(const render::Image& drawing, const render::PixelRect& viewport) {
+  const std::uint8_t background[3] = {255, 255, 255};
+  int x0 = viewport.x + viewport.width, x1 = viewport.x, y0 = viewport.y + viewport.height, y1 = viewport.y;
+  for (int y = viewport.y; y < viewport.y + viewport.height; ++y)
+    for (int x = viewport.x; x < viewport.x + viewport.width; ++x)
+      if (differs(drawing.pixel(x, y), background)) x0 = std::min(x0, x), x1 = std::max(x1, x + 1), y0 = std::min(y0, y), y1 = std::max(y1, y + 1);
+  return {double(x1 - x0) / viewport.width, double(y1 - y0) / viewport.height};
+}
+
+class WingFrames : public ::testing::TestWithParam<Size> {};
+
+}  // namespace
+
+TEST_P(WingFrames, WakeFigureAfterOneBeat) {
+  const Size size = GetParam();
+  render::OffscreenRenderer renderer(render::GlBackend::Auto, size.width, size.height);
+  const scene::Scene s = app::wake_figure_scene(coarse_forced_moth(), size.width, size.height);
+  EXPECT_TRUE(matches_capture(renderer.render(s), "wake_figure_moth_" + size.name(), renderer.context().description()));
+  expect_texts_clear(renderer, s, "wake figure " + size.name());
+  // The wake and wings fill their area: the wider of the two spans within the 4 % margin and the wake's
+  // white (near zero circulation) fringe.
+  const render::Image drawing = renderer.render(drawing_of(s));
+  const auto [across, down] =
+      drawn_span(drawing, render::view_transform(s.camera, scene::scene_bounds(s), size.width, size.height).viewport);
+  EXPECT_GT(std::max(across, down), 0.85) << across << " x " << down;
+}
+
+TEST_P(WingFrames, MidRunFrameWithPanels) {
+  const Size size = GetParam();
+  render::OffscreenRenderer renderer(render::GlBackend::Auto, size.width, size.height);
+  const scene::Scene s = mid_run_frame(size);
+  EXPECT_TRUE(matches_capture(renderer.render(s), "wing_frame_moth_" + size.name(), renderer.context().description()));
+  expect_texts_clear(renderer, s, "mid-run frame " + size.name());
+}
+
+INSTANTIATE_TEST_SUITE_P(, WingFrames, ::testing::Values(Size{640, 360}, Size{1280, 720}, Size{2560, 1440}),
+                         [](const ::testing::TestParamInfo<Size>& info) { return info.param.name(); });

@@ -1,0 +1,117 @@
+// The overlay's label placement without GL: a scene drawn in image pixels (an orthographic camera whose
+// world units are the pixels, as the contact sheet's), its footprint (triangles, segments with their width
+// and smoothed edge, markers) and the placer choosing the first free place in order.
+#include <gtest/gtest.h>
+
+#include "render/label_placement.hpp"
+
+using namespace flapsim;
+using namespace flapsim::render;
+
+namespace {
+
+constexpr int kWidth = 400, kHeight = 300;
+
+scene::Scene pixel_scene() {
+  scene::Scene s;
+  s.camera.projection = scene::Projection::Orthographic;
+  s.camera.target = Vec3(0.5 * kWidth, 0.5 * kHeight, 0);
+  s.camera.eye = s.camera.target - Vec3(0, 0, 1);
+  s.camera.up = Vec3(0, -1, 0);
+  s.camera.visible_extent = Vec2(kWidth, kHeight);
+  return s;
+}
+
+ViewTransform view_of(const scene::Scene& s) { return view_transform(s.camera, scene_bounds(s), kWidth, kHeight); }
+
+const ImageRect kImage{0, 0, kWidth, kHeight};
+
+}  // namespace
+
+TEST(LabelPlacement, PixelSceneMapsWorldToPixels) {
+  const scene::Scene s = pixel_scene();
+  const Vec2 p = view_of(s).to_image(Vec3(120, 45, 0));
+  EXPECT_NEAR(p.x(), 120, 1e-9);
+  EXPECT_NEAR(p.y(), 45, 1e-9);
+}
+
+TEST(LabelPlacement, FootprintCoversWhatIsDrawnAndNoMore) {
+  scene::Scene s = pixel_scene();
+  scene::add_triangle(s, Vec3(100, 100, 0), Vec3(200, 100, 0), Vec3(100, 200, 0), {});
+  s.segments.push_back({Vec3(300, 50, 0), Vec3(300, 250, 0), {}, 4.0f});  // 4 px wide at scale 1: x 298 .. 302
+  s.points.push_back({Vec3(50, 250, 0), {}, 10.0f});                       // radius 5
+  const SceneFootprint f(s, view_of(s), 1.0);
+  EXPECT_TRUE(f.covers({110, 110, 120, 120}));   // inside the triangle
+  EXPECT_FALSE(f.covers({160, 160, 190, 190}));  // beyond its hypotenuse x + y = 300 (and its 1 px edge)
+  EXPECT_TRUE(f.covers({150, 140, 160, 148}));   // across the hypotenuse
+  EXPECT_TRUE(f.covers({302.5, 100, 310, 110}));  // in the segment's smoothed edge
+  EXPECT_FALSE(f.covers({303.5, 100, 310, 110}));
+  EXPECT_TRUE(f.covers({290, 252, 310, 260}));    // past its end: the square cap reaches y = 252 + 1
+  EXPECT_FALSE(f.covers({290, 254, 310, 260}));
+  EXPECT_TRUE(f.covers({55.5, 240, 60, 245}));
+  EXPECT_FALSE(f.covers({57, 240, 60, 245}));
+  EXPECT_EQ(f.hits({0, 0, kWidth, kHeight}), 3);
+}
+
+TEST(LabelPlacement, ASegmentsWidthFollowsTheUiScale) {
+  scene::Scene s = pixel_scene();
+  s.segments.push_back({Vec3(300, 50, 0), Vec3(300, 250, 0), {}, 4.0f});
+  EXPECT_FALSE(SceneFootprint(s, view_of(s), 1.0).covers({304, 100, 310, 110}));
+  EXPECT_TRUE(SceneFootprint(s, view_of(s), 2.0).covers({304, 100, 310, 110}));  // 8 px wide and its edge: x 295 .. 305
+}
+
+TEST(LabelPlacement, TheSceneAskedPlaceComesFirstThenTheRings) {
+  const std::vector<ImageRect> places = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
+  ASSERT_EQ(places.size(), 1u + 4 * 8);
+  EXPECT_DOUBLE_EQ(places[0].x0, 80);  // centred on the anchor, its bottom 4 px above
+  EXPECT_DOUBLE_EQ(places[0].y1, 96);
+  EXPECT_DOUBLE_EQ(places[1].y1, 97);  // then above, 3 px away
+  EXPECT_DOUBLE_EQ(places[2].x0, 103);  // right
+  EXPECT_DOUBLE_EQ(places[3].y0, 103);  // below
+  EXPECT_DOUBLE_EQ(places[4].x1, 97);   // left
+  EXPECT_DOUBLE_EQ(places[9].y1, 94);   // the second ring, 6 px away
+}
+
+TEST(LabelPlacement, ALabelMovesOffTheDrawingAndOffAnotherLabel) {
+  scene::Scene s = pixel_scene();
+  s.segments.push_back({Vec3(50, 92, 0), Vec3(150, 92, 0), {}, 2.0f});  // through the place asked for
+  const SceneFootprint f(s, view_of(s), 1.0);
+  const std::vector<ImageRect> around = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
+  const std::vector<ImageRect> boxes = place_boxes({around, around}, f, kImage);
+  ASSERT_EQ(boxes.size(), 2u);
+  for (const ImageRect& b : boxes) EXPECT_FALSE(f.covers(b));
+  EXPECT_FALSE(boxes[0].overlaps(boxes[1]));
+  EXPECT_FALSE(boxes[0].overlaps(around[0]));
+}
+
+TEST(LabelPlacement, PlacesLeavingTheAreaAreSkipped) {
+  const scene::Scene s = pixel_scene();
+  const SceneFootprint f(s, view_of(s), 1.0);
+  const std::vector<ImageRect> around = places_around(Vec2(100, 2), Vec2(40, 10), Vec2(0, -4), 3);  // at the top
+  const ImageRect box = place_boxes({around}, f, kImage).front();
+  EXPECT_TRUE(kImage.contains(box));
+  EXPECT_GE(box.y0, 2.0);
+}
+
+TEST(LabelPlacement, NoFreePlaceTakesTheOneMeetingFewest) {
+  scene::Scene s = pixel_scene();
+  for (int k = 0; k < 40; ++k) s.segments.push_back({Vec3(0, 5.0 + 7.5 * k, 0), Vec3(kWidth, 5.0 + 7.5 * k, 0), {}, 1.0f});
+  s.segments.push_back({Vec3(0, 100, 0), Vec3(kWidth, 100, 0), {}, 1.0f});
+  const SceneFootprint f(s, view_of(s), 1.0);
+  const std::vector<ImageRect> around = places_around(Vec2(200, 100), Vec2(40, 10), Vec2(0, -4), 3);
+  const ImageRect box = place_boxes({around}, f, kImage).front();
+  int fewest = 1 << 30;
+  for (const ImageRect& r : around)
+    if (kImage.contains(r)) fewest = std::min(fewest, f.hits(r));
+  EXPECT_EQ(f.hits(box), fewest);
+  EXPECT_THROW(place_boxes({{}}, f, kImage), std::invalid_argument);
+}
+
+TEST(LabelPlacement, CornersInsideTheArea) {
+  const std::vector<ImageRect> c = corners_of({10, 20, 110, 220}, Vec2(30, 8), 4);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_DOUBLE_EQ(c[0].x0, 14);
+  EXPECT_DOUBLE_EQ(c[0].y0, 24);
+  EXPECT_DOUBLE_EQ(c[3].x1, 106);
+  EXPECT_DOUBLE_EQ(c[3].y1, 216);
+}
