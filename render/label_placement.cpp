@@ -110,7 +110,7 @@ int SceneFootprint::hits(const ImageRect& box, int enough) const {
 std::vector<ImageRect> places_around(const Vec2& anchor, const Vec2& size, const Vec2& preferred_offset, double gap) {
   const Vec2 at = anchor + preferred_offset;
   std::vector<ImageRect> places = {{at.x() - 0.5 * size.x(), at.y() - size.y(), at.x() + 0.5 * size.x(), at.y()}};
-  for (int k = 1; k <= 4; ++k) ring(places, anchor, size, k * gap);
+  for (int k = 1; k <= 6; ++k) ring(places, anchor, size, k * gap);
   return places;
 }
 

@@ -53,7 +53,7 @@ class SceneFootprint {
 
 // The places tried for a scene label of `size` anchored at `anchor` (image pixels): first where the scene
 // asks for it (centred above the anchor, `preferred_offset` away), then above, right, below and left of the
-// anchor and at its four diagonals, `gap` away, then twice, three and four times as far.
+// anchor and at its four diagonals, `gap` away, then two to six times as far.
 std::vector<ImageRect> places_around(const Vec2& anchor, const Vec2& size, const Vec2& preferred_offset, double gap);
 
 // The four corners of `area`, `margin` inside it: top left, top right, bottom left, bottom right.

@@ -65,10 +65,11 @@ void legend_sample(const scene::LegendEntry& e, float scale) {
   ImGui::Dummy(box);
 }
 
+// Three significant digits, negative numbers with the minus sign (U+2212), as the legend's texts.
 std::string format_value(double v) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
+  std::snprintf(text, sizeof text, "%.3g", std::abs(v));
+  return (v < 0 ? "\u2212" : "") + std::string(text);
 }
 
 ImageRect text_rect(ImVec2 at, const std::string& text) {

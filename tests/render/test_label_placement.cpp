@@ -62,7 +62,7 @@ TEST(LabelPlacement, ASegmentsWidthFollowsTheUiScale) {
 
 TEST(LabelPlacement, TheSceneAskedPlaceComesFirstThenTheRings) {
   const std::vector<ImageRect> places = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
-  ASSERT_EQ(places.size(), 1u + 4 * 8);
+  ASSERT_EQ(places.size(), 1u + 6 * 8);
   EXPECT_DOUBLE_EQ(places[0].x0, 80);  // centred on the anchor, its bottom 4 px above
   EXPECT_DOUBLE_EQ(places[0].y1, 96);
   EXPECT_DOUBLE_EQ(places[1].y1, 97);  // then above, 3 px away
@@ -79,9 +79,15 @@ TEST(LabelPlacement, ALabelMovesOffTheDrawingAndOffAnotherLabel) {
   const std::vector<ImageRect> around = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
   const std::vector<ImageRect> boxes = place_boxes({around, around}, f, kImage);
   ASSERT_EQ(boxes.size(), 2u);
+  // The segment covers y 90 .. 94 (1 px half width and 1 px edge): the asked place and the one above meet it.
+  EXPECT_TRUE(f.covers(around[0]));
+  EXPECT_TRUE(f.covers(around[1]));
+  EXPECT_EQ(boxes[0].x0, around[2].x0);  // right of the anchor, y 95 .. 105: the first clear place
+  EXPECT_EQ(boxes[0].y0, around[2].y0);
+  EXPECT_EQ(boxes[1].x0, around[4].x0);  // below would meet the first label: left of the anchor
+  EXPECT_EQ(boxes[1].y0, around[4].y0);
   for (const ImageRect& b : boxes) EXPECT_FALSE(f.covers(b));
   EXPECT_FALSE(boxes[0].overlaps(boxes[1]));
-  EXPECT_FALSE(boxes[0].overlaps(around[0]));
 }
 
 TEST(LabelPlacement, PlacesLeavingTheAreaAreSkipped) {
