@@ -84,23 +84,31 @@ scene::Scene moth_three_beat_frame(bool overlay) {
   return s;
 }
 
+// Arguments: the overlay (1) or not (0), samples a pixel (render::kAnimationSamples as `render` draws its
+// frames, render::kFigureSamples as figures are drawn).
 void BM_RenderMothWakeFrame(benchmark::State& state) {
   const bool overlay = state.range(0) != 0;
+  const int samples = static_cast<int>(state.range(1));
   static const scene::Scene with = moth_three_beat_frame(true), without = moth_three_beat_frame(false);
   const scene::Scene& scene = overlay ? with : without;
-  render::OffscreenRenderer renderer(render::GlBackend::OSMesa, 1280, 720);
-  state.SetLabel(std::string(overlay ? "overlay, " : "no overlay, ") + std::to_string(scene.triangle_count()) +
+  render::OffscreenRenderer renderer(render::GlBackend::OSMesa, 1280, 720, samples);
+  state.SetLabel(std::string(overlay ? "overlay, " : "no overlay, ") + std::to_string(renderer.samples()) +
+                 " samples, " + std::to_string(scene.triangle_count()) +
                  " triangles, " + std::to_string(scene.segments.size()) + " segments, " + renderer.context().renderer());
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(scene));
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderMothWakeFrame)->Arg(1)->Arg(0)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderMothWakeFrame)
+    ->Args({1, render::kAnimationSamples})
+    ->Args({0, render::kAnimationSamples})
+    ->Args({1, render::kFigureSamples})
+    ->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // The frame with the overlay, rendered and encoded (libx264 with VideoOptions' defaults, one encoder
 // thread): the per-frame cost of `flapsim render --video`. The partial file is removed at the end.
 void BM_RenderAndEncodeMothWakeFrame(benchmark::State& state) {
   static const scene::Scene scene = moth_three_beat_frame(true);
-  render::OffscreenRenderer renderer(render::GlBackend::OSMesa, 1280, 720);
+  render::OffscreenRenderer renderer(render::GlBackend::OSMesa, 1280, 720, render::kAnimationSamples);
   render::VideoEncoder encoder(std::filesystem::temp_directory_path() / "flapsim_bench_render.mp4", 1280, 720, 30);
   state.SetLabel("overlay, " + encoder.encoder_name() + ", " + renderer.context().renderer());
   for (auto _ : state) encoder.add(renderer.render(scene));

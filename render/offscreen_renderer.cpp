@@ -16,8 +16,7 @@ using namespace flapsim::gl;
 
 namespace {
 constexpr int kMaxSide = 8192;
-constexpr int kSamples = 4;  // per pixel: smooth triangle edges
-}  // namespace
+}
 
 float ui_scale_for(int width, int height) { return static_cast<float>(scene::ui_scale(width, height)); }
 
@@ -28,11 +27,11 @@ void check_image_size(int width, int height, const std::string& what) {
                      " pixels");
 }
 
-OffscreenRenderer::OffscreenRenderer(GlBackend backend, int width, int height)
+OffscreenRenderer::OffscreenRenderer(GlBackend backend, int width, int height, int samples)
     : width_(width), height_(height), ui_scale_(ui_scale_for(width, height)) {
   check_image_size(width, height, "image size");
   context_ = GlContext::create(backend);
-  framebuffer_ = std::make_unique<Framebuffer>(width, height, kSamples);
+  framebuffer_ = std::make_unique<Framebuffer>(width, height, samples);
   painter_ = std::make_unique<ScenePainter>();
   overlay_ = std::make_unique<Overlay>(ui_scale_);
 }

@@ -1,6 +1,6 @@
 // The renderer's entry point: an offscreen GL context, a framebuffer of fixed size, the scene painter
-// and the ImGui overlay; render(scene) gives the image. The scene is drawn with 4 samples a pixel (fewer
-// if the driver has fewer). Sizes the scene gives in pixels (_px, label offsets, the text) are multiplied
+// and the ImGui overlay; render(scene) gives the image. A figure's triangles are drawn with 4 samples a
+// pixel (fewer if the driver has fewer), an animation's with 1 (below). Sizes the scene gives in pixels (_px, label offsets, the text) are multiplied
 // by the UI scale, max(1, min(width / 640, height / 360)), so a 1280 x 720 figure looks like a 640 x 360
 // one at twice the resolution.
 //
@@ -23,6 +23,12 @@ class ScenePainter;
 class Overlay;
 struct OverlayLayout;
 
+// Samples a pixel. A figure's triangle edges are smoothed by multisampling; an animation frame's are not,
+// as llvmpipe rasterises every sample and 4 cost 3.5 times the CPU of 1 (docs/performance.md), which would
+// take a 1280 x 720 video below 30 fps. Segments and markers smooth their own edges either way.
+constexpr int kFigureSamples = 4;
+constexpr int kAnimationSamples = 1;
+
 float ui_scale_for(int width, int height);
 // Throws InputError naming `what` unless 1 <= width, height <= 8192.
 void check_image_size(int width, int height, const std::string& what);
@@ -31,7 +37,7 @@ class OffscreenRenderer {
  public:
   // Throws InputError if check_image_size fails, GlUnavailable if no context can be made (FontUnavailable,
   // one, if the overlay's fonts are missing).
-  OffscreenRenderer(GlBackend backend, int width, int height);
+  OffscreenRenderer(GlBackend backend, int width, int height, int samples = kFigureSamples);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;

@@ -34,7 +34,8 @@ int animate_mode(const ModesResult& result, const ModeAnimation& a, const std::f
   const std::string name = "mode_" + std::to_string(a.mode);
   StagedOutput out(dir);
   try {
-    render::OffscreenRenderer renderer(render::parse_gl_backend(a.gl, "--gl"), size.first, size.second);
+    render::OffscreenRenderer renderer(render::parse_gl_backend(a.gl, "--gl"), size.first, size.second,
+                                       render::kAnimationSamples);
     render::PngSequenceSink frames(out.file(name + "/frames"));
     render::VideoSink video(out.file(name + ".mp4"), size.first, size.second, a.fps);
     const StopRequest stop;

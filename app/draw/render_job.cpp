@@ -135,7 +135,8 @@ int render_case(const RenderRequest& request) {
   StagedOutput out(dir);
   std::unique_ptr<render::OffscreenRenderer> renderer;
   try {
-    renderer = std::make_unique<render::OffscreenRenderer>(settings.backend, settings.width, settings.height);
+    renderer = std::make_unique<render::OffscreenRenderer>(settings.backend, settings.width, settings.height,
+                                                           render::kAnimationSamples);
   } catch (const render::GlUnavailable& e) {
     throw Unavailable(e.what());
   }

@@ -27,7 +27,7 @@ bool ready(const std::shared_future<std::shared_ptr<const ModeSet>>& f) {
 }  // namespace
 
 ViewSession::ViewSession(CaseSpec base, const ViewOptions& options)
-    : base_(std::move(base)), spec_(base_), options_(options), renderer_(options.backend, options.width, options.height),
+    : base_(std::move(base)), spec_(base_), options_(options), renderer_(options.backend, options.width, options.height, render::kAnimationSamples),
       panels_(options.width, options.height, static_cast<int>(renderer_.ui_scale())),  // whole steps: a bitmap font
       painter_(panels_.context()) {
   base_parameters_ = parameters_of(base_);
