@@ -19,7 +19,8 @@ std::optional<Vec2> project(const ViewTransform& view, const Vec3& world) {
 
 ImageRect bounds_of(std::initializer_list<Vec2> points, double grow) {
   ImageRect r{INFINITY, INFINITY, -INFINITY, -INFINITY};
-  for (const Vec2& p : points) r = {std::min(r.x0, p.x()), std::min(r.y0, p.y()), std::max(r.x1, p.x()), std::max(r.y1, p.y())};
+  for (const Vec2& p : points)
+    r = {std::min(r.left, p.x()), std::min(r.top, p.y()), std::max(r.right, p.x()), std::max(r.bottom, p.y())};
   return r.grown(grow);
 }
 
@@ -29,7 +30,8 @@ bool separated(const Points& points, const ImageRect& box, const Vec2& axis) {
   double lo = INFINITY, hi = -INFINITY;
   for (const Vec2& p : points) lo = std::min(lo, p.dot(axis)), hi = std::max(hi, p.dot(axis));
   double box_lo = INFINITY, box_hi = -INFINITY;
-  for (const Vec2& c : {Vec2(box.x0, box.y0), Vec2(box.x1, box.y0), Vec2(box.x0, box.y1), Vec2(box.x1, box.y1)})
+  for (const Vec2& c :
+       {Vec2(box.left, box.top), Vec2(box.right, box.top), Vec2(box.left, box.bottom), Vec2(box.right, box.bottom)})
     box_lo = std::min(box_lo, c.dot(axis)), box_hi = std::max(box_hi, c.dot(axis));
   return hi <= box_lo || box_hi <= lo;
 }
@@ -37,8 +39,9 @@ bool separated(const Points& points, const ImageRect& box, const Vec2& axis) {
 // The places of one ring `distance` from the anchor: above, right, below, left, then the diagonals.
 void ring(std::vector<ImageRect>& out, const Vec2& a, const Vec2& size, double distance) {
   const double w = size.x(), h = size.y(), d = distance;
-  const Vec2 top_left[] = {{a.x() - 0.5 * w, a.y() - d - h}, {a.x() + d, a.y() - 0.5 * h}, {a.x() - 0.5 * w, a.y() + d},
-                           {a.x() - d - w, a.y() - 0.5 * h}, {a.x() + d, a.y() - d - h},   {a.x() + d, a.y() + d},
+  const Vec2 top_left[] = {{a.x() - 0.5 * w, a.y() - d - h}, {a.x() + d, a.y() - 0.5 * h},
+                           {a.x() - 0.5 * w, a.y() + d},     {a.x() - d - w, a.y() - 0.5 * h},
+                           {a.x() + d, a.y() - d - h},       {a.x() + d, a.y() + d},
                            {a.x() - d - w, a.y() + d},       {a.x() - d - w, a.y() - d - h}};
   for (const Vec2& p : top_left) out.push_back({p.x(), p.y(), p.x() + w, p.y() + h});
 }
@@ -115,8 +118,8 @@ std::vector<ImageRect> places_around(const Vec2& anchor, const Vec2& size, const
 }
 
 std::vector<ImageRect> corners_of(const ImageRect& area, const Vec2& size, double margin) {
-  const double left = area.x0 + margin, right = area.x1 - margin - size.x();
-  const double top = area.y0 + margin, bottom = area.y1 - margin - size.y();
+  const double left = area.left + margin, right = area.right - margin - size.x();
+  const double top = area.top + margin, bottom = area.bottom - margin - size.y();
   std::vector<ImageRect> places;
   for (const Vec2& p : {Vec2(left, top), Vec2(right, top), Vec2(left, bottom), Vec2(right, bottom)})
     places.push_back({p.x(), p.y(), p.x() + size.x(), p.y() + size.y()});

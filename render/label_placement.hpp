@@ -8,20 +8,10 @@
 #include <vector>
 
 #include "core/scene/scene.hpp"
+#include "render/image_rect.hpp"
 #include "render/view_transform.hpp"
 
 namespace flapsim::render {
-
-// A box in image pixels (x right, y down), [x0, x1] x [y0, y1].
-struct ImageRect {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-
-  double width() const { return x1 - x0; }
-  double height() const { return y1 - y0; }
-  bool overlaps(const ImageRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-  bool contains(const ImageRect& o) const { return o.x0 >= x0 && o.x1 <= x1 && o.y0 >= y0 && o.y1 <= y1; }
-  ImageRect grown(double by) const { return {x0 - by, y0 - by, x1 + by, y1 + by}; }
-};
 
 ImageRect to_rect(const PixelRect& r);
 

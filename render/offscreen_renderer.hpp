@@ -1,8 +1,8 @@
 // The renderer's entry point: an offscreen GL context, a framebuffer of fixed size, the scene painter
-// and the ImGui overlay; render(scene) gives the image. A figure's triangles are drawn with 4 samples a
-// pixel (fewer if the driver has fewer), an animation's with 1 (below). Sizes the scene gives in pixels (_px, label offsets, the text) are multiplied
-// by the UI scale, max(1, min(width / 640, height / 360)), so a 1280 x 720 figure looks like a 640 x 360
-// one at twice the resolution.
+// and the ImGui overlay; render(scene) gives the image. A figure is drawn with 4 samples a pixel (fewer
+// if the driver has fewer), an animation with 1 (below). Sizes the scene gives in pixels (_px, label
+// offsets, the text) are multiplied by the UI scale, max(1, min(width / 640, height / 360)), so a
+// 1280 x 720 figure looks like a 640 x 360 one at twice the resolution.
 //
 // One renderer at a time per process (GlContext::create enforces it): the GL function table and ImGui's
 // current context are global.

@@ -77,7 +77,7 @@ ImageRect text_rect(ImVec2 at, const std::string& text) {
   return {at.x, at.y, at.x + size.x, at.y + size.y};
 }
 
-ImVec2 top_left(const ImageRect& r) { return ImVec2(static_cast<float>(r.x0), static_cast<float>(r.y0)); }
+ImVec2 top_left(const ImageRect& r) { return ImVec2(static_cast<float>(r.left), static_cast<float>(r.top)); }
 
 // The colour ramp in a box of `size` at the cursor.
 void colour_ramp(const scene::ColourBar& bar, ImVec2 size, float scale) {
@@ -385,8 +385,8 @@ std::vector<ImageRect> Overlay::place_labels(const scene::Scene& scene, const Vi
   if (places.empty()) return {};
   std::vector<ImageRect> boxes = place_boxes(places, SceneFootprint(scene, view, ui_scale_), to_rect(view.viewport));
   for (ImageRect& b : boxes) {  // on whole pixels, as the text is drawn crisp there
-    const double dx = std::round(b.x0) - b.x0, dy = std::round(b.y0) - b.y0;
-    b = {b.x0 + dx, b.y0 + dy, b.x1 + dx, b.y1 + dy};
+    const double dx = std::round(b.left) - b.left, dy = std::round(b.top) - b.top;
+    b = {b.left + dx, b.top + dy, b.right + dx, b.bottom + dy};
   }
   return boxes;
 }

@@ -22,7 +22,8 @@ constexpr ImWchar kGlyphRanges[] = {
 
 ImFont* add_font(ImFontAtlas& atlas, const char* path, float size_px) {
   if (!std::filesystem::is_regular_file(path))
-    throw FontUnavailable(std::string("the overlay's font ") + path + " is missing; it comes with Debian's fonts-dejavu-core");
+    throw FontUnavailable(std::string("the overlay's font ") + path +
+                          " is missing; it comes with Debian's fonts-dejavu-core");
   ImFontConfig config;
   // Horizontal oversampling sharpens small text; at large sizes it only costs atlas memory.
   config.OversampleH = size_px < 20 ? 2 : 1;

@@ -39,7 +39,8 @@ double centred_offset(const std::vector<double>& w, const std::vector<double>& e
 // the largest e + w / t against the largest e - w / t.
 double tightest_fit(const std::vector<double>& w, const std::vector<double>& e, double t) {
   double plus = -INFINITY, minus = -INFINITY;
-  for (std::size_t i = 0; i < w.size(); ++i) plus = std::max(plus, e[i] + w[i] / t), minus = std::max(minus, e[i] - w[i] / t);
+  for (std::size_t i = 0; i < w.size(); ++i)
+    plus = std::max(plus, e[i] + w[i] / t), minus = std::max(minus, e[i] - w[i] / t);
   return 0.5 * (plus + minus);
 }
 

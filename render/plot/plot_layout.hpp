@@ -13,20 +13,11 @@
 #include <vector>
 
 #include "core/scene/plot_figure.hpp"
+#include "render/image_rect.hpp"
 
 namespace flapsim::plot {
 
-struct Box {
-  double left = 0, top = 0, right = 0, bottom = 0;
-
-  double width() const { return right - left; }
-  double height() const { return bottom - top; }
-  // Whether the two share more than an edge.
-  bool overlaps(const Box& other) const {
-    return left < other.right && other.left < right && top < other.bottom && other.top < bottom;
-  }
-  Box grown(double margin) const { return {left - margin, top - margin, right + margin, bottom + margin}; }
-};
+using Box = render::ImageRect;  // a text's ink, an axes' or the legend's frame on the canvas
 
 struct TextItem {
   std::string text;

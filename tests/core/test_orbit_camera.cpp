@@ -27,7 +27,8 @@ Extents project(const Camera& c, const std::vector<Vec3>& points, double aspect)
     const double depth = d.dot(f);
     EXPECT_GT(depth, 0.0);
     const double x = d.dot(s) / (depth * tan_x), y = d.dot(u) / (depth * tan_y);
-    e.left = std::min(e.left, x), e.right = std::max(e.right, x), e.bottom = std::min(e.bottom, y), e.top = std::max(e.top, y);
+    e.left = std::min(e.left, x), e.right = std::max(e.right, x), e.bottom = std::min(e.bottom, y),
+    e.top = std::max(e.top, y);
   }
   return e;
 }
@@ -50,7 +51,8 @@ TEST(OrbitCamera, FillsTheViewportWithEqualMarginsEitherSide) {
   const std::vector<Vec3> points = swept_plate();
   Framing framing;
   for (const Vec3& p : points) framing.add(p);
-  for (const auto& [azimuth, elevation] : std::vector<std::pair<double, double>>{{0.7, 0.44}, {0.44, -0.52}, {2.0, 0.1}}) {
+  for (const auto& [azimuth, elevation] :
+       std::vector<std::pair<double, double>>{{0.7, 0.44}, {0.44, -0.52}, {2.0, 0.1}}) {
     const double aspect = 16.0 / 9.0;
     const Viewport viewport{0.0, 0.0, 0.56, 0.75};
     const Camera c = orbit_camera(CameraOrbit{azimuth, elevation, 1.0}, framing, aspect, viewport);

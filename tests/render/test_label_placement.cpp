@@ -39,14 +39,14 @@ TEST(LabelPlacement, FootprintCoversWhatIsDrawnAndNoMore) {
   scene::Scene s = pixel_scene();
   scene::add_triangle(s, Vec3(100, 100, 0), Vec3(200, 100, 0), Vec3(100, 200, 0), {});
   s.segments.push_back({Vec3(300, 50, 0), Vec3(300, 250, 0), {}, 4.0f});  // 4 px wide at scale 1: x 298 .. 302
-  s.points.push_back({Vec3(50, 250, 0), {}, 10.0f});                       // radius 5
+  s.points.push_back({Vec3(50, 250, 0), {}, 10.0f});                      // radius 5
   const SceneFootprint f(s, view_of(s), 1.0);
-  EXPECT_TRUE(f.covers({110, 110, 120, 120}));   // inside the triangle
-  EXPECT_FALSE(f.covers({160, 160, 190, 190}));  // beyond its hypotenuse x + y = 300 (and its 1 px edge)
-  EXPECT_TRUE(f.covers({150, 140, 160, 148}));   // across the hypotenuse
+  EXPECT_TRUE(f.covers({110, 110, 120, 120}));    // inside the triangle
+  EXPECT_FALSE(f.covers({160, 160, 190, 190}));   // beyond its hypotenuse x + y = 300 (and its 1 px edge)
+  EXPECT_TRUE(f.covers({150, 140, 160, 148}));    // across the hypotenuse
   EXPECT_TRUE(f.covers({302.5, 100, 310, 110}));  // in the segment's smoothed edge
   EXPECT_FALSE(f.covers({303.5, 100, 310, 110}));
-  EXPECT_TRUE(f.covers({290, 252, 310, 260}));    // past its end: the square cap reaches y = 252 + 1
+  EXPECT_TRUE(f.covers({290, 252, 310, 260}));  // past its end: the square cap reaches y = 252 + 1
   EXPECT_FALSE(f.covers({290, 254, 310, 260}));
   EXPECT_TRUE(f.covers({55.5, 240, 60, 245}));
   EXPECT_FALSE(f.covers({57, 240, 60, 245}));
@@ -63,13 +63,13 @@ TEST(LabelPlacement, ASegmentsWidthFollowsTheUiScale) {
 TEST(LabelPlacement, TheSceneAskedPlaceComesFirstThenTheRings) {
   const std::vector<ImageRect> places = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
   ASSERT_EQ(places.size(), 1u + 6 * 8);
-  EXPECT_DOUBLE_EQ(places[0].x0, 80);  // centred on the anchor, its bottom 4 px above
-  EXPECT_DOUBLE_EQ(places[0].y1, 96);
-  EXPECT_DOUBLE_EQ(places[1].y1, 97);  // then above, 3 px away
-  EXPECT_DOUBLE_EQ(places[2].x0, 103);  // right
-  EXPECT_DOUBLE_EQ(places[3].y0, 103);  // below
-  EXPECT_DOUBLE_EQ(places[4].x1, 97);   // left
-  EXPECT_DOUBLE_EQ(places[9].y1, 94);   // the second ring, 6 px away
+  EXPECT_DOUBLE_EQ(places[0].left, 80);  // centred on the anchor, its bottom 4 px above
+  EXPECT_DOUBLE_EQ(places[0].bottom, 96);
+  EXPECT_DOUBLE_EQ(places[1].bottom, 97);  // then above, 3 px away
+  EXPECT_DOUBLE_EQ(places[2].left, 103);   // right
+  EXPECT_DOUBLE_EQ(places[3].top, 103);    // below
+  EXPECT_DOUBLE_EQ(places[4].right, 97);   // left
+  EXPECT_DOUBLE_EQ(places[9].bottom, 94);  // the second ring, 6 px away
 }
 
 TEST(LabelPlacement, ALabelMovesOffTheDrawingAndOffAnotherLabel) {
@@ -82,10 +82,10 @@ TEST(LabelPlacement, ALabelMovesOffTheDrawingAndOffAnotherLabel) {
   // The segment covers y 90 .. 94 (1 px half width and 1 px edge): the asked place and the one above meet it.
   EXPECT_TRUE(f.covers(around[0]));
   EXPECT_TRUE(f.covers(around[1]));
-  EXPECT_EQ(boxes[0].x0, around[2].x0);  // right of the anchor, y 95 .. 105: the first clear place
-  EXPECT_EQ(boxes[0].y0, around[2].y0);
-  EXPECT_EQ(boxes[1].x0, around[4].x0);  // below would meet the first label: left of the anchor
-  EXPECT_EQ(boxes[1].y0, around[4].y0);
+  EXPECT_EQ(boxes[0].left, around[2].left);  // right of the anchor, y 95 .. 105: the first clear place
+  EXPECT_EQ(boxes[0].top, around[2].top);
+  EXPECT_EQ(boxes[1].left, around[4].left);  // below would meet the first label: left of the anchor
+  EXPECT_EQ(boxes[1].top, around[4].top);
   for (const ImageRect& b : boxes) EXPECT_FALSE(f.covers(b));
   EXPECT_FALSE(boxes[0].overlaps(boxes[1]));
 }
@@ -96,12 +96,13 @@ TEST(LabelPlacement, PlacesLeavingTheAreaAreSkipped) {
   const std::vector<ImageRect> around = places_around(Vec2(100, 2), Vec2(40, 10), Vec2(0, -4), 3);  // at the top
   const ImageRect box = place_boxes({around}, f, kImage).front();
   EXPECT_TRUE(kImage.contains(box));
-  EXPECT_GE(box.y0, 2.0);
+  EXPECT_GE(box.top, 2.0);
 }
 
 TEST(LabelPlacement, NoFreePlaceTakesTheOneMeetingFewest) {
   scene::Scene s = pixel_scene();
-  for (int k = 0; k < 40; ++k) s.segments.push_back({Vec3(0, 5.0 + 7.5 * k, 0), Vec3(kWidth, 5.0 + 7.5 * k, 0), {}, 1.0f});
+  for (int k = 0; k < 40; ++k)
+    s.segments.push_back({Vec3(0, 5.0 + 7.5 * k, 0), Vec3(kWidth, 5.0 + 7.5 * k, 0), {}, 1.0f});
   s.segments.push_back({Vec3(0, 100, 0), Vec3(kWidth, 100, 0), {}, 1.0f});
   const SceneFootprint f(s, view_of(s), 1.0);
   const std::vector<ImageRect> around = places_around(Vec2(200, 100), Vec2(40, 10), Vec2(0, -4), 3);
@@ -116,8 +117,8 @@ TEST(LabelPlacement, NoFreePlaceTakesTheOneMeetingFewest) {
 TEST(LabelPlacement, CornersInsideTheArea) {
   const std::vector<ImageRect> c = corners_of({10, 20, 110, 220}, Vec2(30, 8), 4);
   ASSERT_EQ(c.size(), 4u);
-  EXPECT_DOUBLE_EQ(c[0].x0, 14);
-  EXPECT_DOUBLE_EQ(c[0].y0, 24);
-  EXPECT_DOUBLE_EQ(c[3].x1, 106);
-  EXPECT_DOUBLE_EQ(c[3].y1, 216);
+  EXPECT_DOUBLE_EQ(c[0].left, 14);
+  EXPECT_DOUBLE_EQ(c[0].top, 24);
+  EXPECT_DOUBLE_EQ(c[3].right, 106);
+  EXPECT_DOUBLE_EQ(c[3].bottom, 216);
 }

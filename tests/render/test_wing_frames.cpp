@@ -1,5 +1,6 @@
 // The wing-and-wake frames at 640 x 360, 1280 x 720 and 2560 x 1440 (UI scale 1, 2 and 4): the wake figure
-// (Fig. 5) and a mid-run frame of `flapsim render` with its veins, panel and force history, from the
+// (Fig. 5, 4 samples a pixel as figures are drawn) and a mid-run frame of `flapsim render` (1 sample, as
+// animation frames are) with its veins, panel and force history, from the
 // shipped forced moth case on a coarse lattice and time step so they run in seconds. Each is compared with
 // its reference in captures/, and its layout is checked against its own pixels: the frame is drawn once
 // whole and once with the scene's 3-D part alone, and no label (nor the time) may cover a drawn pixel of
@@ -79,8 +80,8 @@ bool differs(const std::uint8_t* a, const std::uint8_t* b) {
 // The pixels of `image` inside `box` that differ from `colour`.
 int pixels_unlike(const render::Image& image, const render::ImageRect& box, const std::uint8_t* colour) {
   int n = 0;
-  for (int y = std::max(0, int(std::floor(box.y0))); y < std::min(image.height, int(std::ceil(box.y1))); ++y)
-    for (int x = std::max(0, int(std::floor(box.x0))); x < std::min(image.width, int(std::ceil(box.x1))); ++x)
+  for (int y = std::max(0, int(std::floor(box.top))); y < std::min(image.height, int(std::ceil(box.bottom))); ++y)
+    for (int x = std::max(0, int(std::floor(box.left))); x < std::min(image.width, int(std::ceil(box.right))); ++x)
       n += differs(image.pixel(x, y), colour);
   return n;
 }
@@ -150,7 +151,7 @@ TEST_P(WingFrames, WakeFigureAfterOneBeat) {
 
 TEST_P(WingFrames, MidRunFrameWithPanels) {
   const Size size = GetParam();
-  render::OffscreenRenderer renderer(render::GlBackend::Auto, size.width, size.height);
+  render::OffscreenRenderer renderer(render::GlBackend::Auto, size.width, size.height, render::kAnimationSamples);
   const scene::Scene s = mid_run_frame(size);
   EXPECT_TRUE(matches_capture(renderer.render(s), "wing_frame_moth_" + size.name(), renderer.context().description()));
   expect_texts_clear(renderer, s, "mid-run frame " + size.name());
