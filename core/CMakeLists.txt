@@ -19,3 +19,8 @@ target_link_libraries(flapsim_core
          OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 target_compile_definitions(flapsim_core PUBLIC FLAPSIM_SOURCE_ASSETS="${FLAPSIM_SOURCE_ASSETS}"
                                                FLAPSIM_VERSION="${PROJECT_VERSION}")
+
+# The tree code's kernels select between computed values (the Gaussian's series and closed form); without
+# trapping math GCC may compute both and blend, which is what vectorises them. No result changes: only the
+# floating-point exception flags could, and nothing reads them.
+set_source_files_properties(aero/particles/tree_sum.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/target_clones.hpp"
+
 namespace flapsim {
 namespace {
 
@@ -56,12 +58,8 @@ inline __attribute__((always_inline)) void add_segments(const double* __restrict
 }
 
 // Velocity at (px, py, pz) induced by one sheet; `r` is the thread's scratch (4 arrays of `stride`).
-// Compiled for AVX-512, AVX2 and baseline x86-64, picked at load time; the fixed lanes make all three
-// give the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
-#endif
-void add_sheet(const SheetView& s, double px, double py, double pz, double* r, int stride, double* u) {
+// The fixed lanes make all three target clones give the same bits.
+FLAPSIM_TARGET_CLONES void add_sheet(const SheetView& s, double px, double py, double pz, double* r, int stride, double* u) {
   const double core2 = s.core_radius * s.core_radius;
   double* rx = r;
   double* ry = r + stride;
