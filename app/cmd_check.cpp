@@ -31,6 +31,7 @@ const char* wake_name(WakeModel w) {
     case WakeModel::none: return "none (bound circulation only)";
     case WakeModel::prescribed: return "prescribed (shed rows convect with the freestream)";
     case WakeModel::free: return "free (shed rows move with the local velocity)";
+    case WakeModel::particles: return "particles (older shed rows become vortex particles)";
   }
   return "?";
 }

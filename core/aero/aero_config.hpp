@@ -17,8 +17,9 @@ enum class WakeModel {
                // included), so the loads are the quasi-steady bound circulation plus the dGamma/dt term
   prescribed,  // wake nodes move with the freestream
   free,        // wake nodes move with the local velocity: freestream + bound and wake vorticity (roll-up)
+  particles,   // the newest lattice_rows wake rows a free lattice, older rows vortex particles (docs/aero.md)
 };
-const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free": the case file's words
+const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free", "particles": the case file's words
 
 // Air velocity far from the wings in {i} (CONVENTIONS.md): U (cos a cos b, -sin b, sin a cos b).
 struct Freestream {
@@ -56,6 +57,21 @@ struct AeroConfig {
   double blowup_speed_ratio = 100;  // induced speed above this times U_ref at a wake node: NumericalError
   bool vortex_force = false;    // also the Kutta-Joukowski force on the bound segments, which carries the
                                 // leading-edge suction the pressure loads lack (docs/aero.md)
+
+  // The vortex-particle wake (wake = particles) and the viscous cores; docs/aero.md, "Vortex particles".
+  int lattice_rows = 4;         // wake ring rows (the newest, shed row included) kept as a free lattice, >= 1;
+                                // each older row becomes particles
+  double viscosity = 1.5e-5;    // kinematic, m^2/s (air; 0: inviscid): the particles' core spreading and
+                                // the lattice wake's core growth
+  double tree_theta = 0.5;      // opening angle of the tree code, (0, 1]: a cell of radius b at distance d is
+                                // summed by its multipoles when b < theta d (velocity error 6e-4 at 0.5)
+  double particle_spacing = 0;  // largest distance between the particles a wake segment becomes, m; 0: the
+                                // wing's median panel's shorter mid-line, each wing its own
+  double particle_core = 0;     // core radius sigma of a new particle, m; 0: its particle spacing
+  double particle_removal_distance = 0;  // particles farther than this from every wing and image are
+                                         // removed, m; 0: none are
+  bool core_growth = false;     // lattice wake cores grow with age (Squire): r_c^2 = r_0^2 + 4 a nu t_age
+  double core_growth_factor = 1.25643;  // a: Lamb-Oseen's, whose swirl peaks at r = 1.12091 sqrt(4 nu t)
 };
 
 // The default core radius for a lattice: a quarter of its shortest panel mid-line (chordwise or spanwise),
@@ -65,5 +81,7 @@ double default_core_radius(const Lattice& wing);
 // shrink towards a pointed tip (the moth) the smallest panel is much smaller than the typical one, and a
 // wake vortex passing a control point needs a core of the typical panel's size (docs/aero.md).
 double default_wake_core_radius(const Lattice& wing);
+// The default particle spacing: the median panel's shorter mid-line.
+double default_particle_spacing(const Lattice& wing);
 
 }  // namespace flapsim

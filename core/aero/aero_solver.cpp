@@ -14,6 +14,7 @@ namespace flapsim {
 namespace {
 
 const Mat3 kMirror = mirror_y();
+constexpr double kInv4Pi = 0.25 / M_PI;
 
 std::string wing_label(const AeroWing& w, int index) {
   return "wing " + std::to_string(index + 1) + (w.name.empty() ? "" : " '" + w.name + "'");
@@ -36,6 +37,7 @@ const char* wake_model_name(WakeModel model) {
     case WakeModel::none: return "none";
     case WakeModel::prescribed: return "prescribed";
     case WakeModel::free: return "free";
+    case WakeModel::particles: return "particles";
   }
   return "?";
 }
@@ -66,11 +68,13 @@ double default_core_radius(const Lattice& l) {
   return 0.25 * *std::min_element(m.begin(), m.end());
 }
 
-double default_wake_core_radius(const Lattice& l) {
+double default_particle_spacing(const Lattice& l) {
   std::vector<double> m = shorter_midlines(l);
   std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
-  return 0.25 * m[m.size() / 2];
+  return m[m.size() / 2];
 }
+
+double default_wake_core_radius(const Lattice& l) { return 0.25 * default_particle_spacing(l); }
 
 namespace {
 // The configuration with its wings checked and its defaults filled in: core radius 0 means the smallest
@@ -109,6 +113,17 @@ AeroSolver::AeroSolver(AeroConfig config)
     throw InputError("[aero] wake_core_radius", 0, "expected a positive vortex core radius (0: the default)");
   if (!(c.shed_fraction > 0 && c.shed_fraction <= 1))
     throw InputError("[aero] shed_fraction", 0, "expected a fraction in (0, 1]");
+  if (c.lattice_rows < 1) throw InputError("[aero] lattice_rows", 0, "expected at least 1 lattice row");
+  if (!(c.viscosity >= 0 && std::isfinite(c.viscosity)))
+    throw InputError("[aero] viscosity", 0, "expected a kinematic viscosity >= 0 (m^2/s)");
+  if (!(c.tree_theta > 0 && c.tree_theta <= 1))
+    throw InputError("[aero] tree_theta", 0, "expected an opening angle in (0, 1]");
+  for (const auto& [value, key] : {std::pair{c.particle_spacing, "particle_spacing"}, std::pair{c.particle_core, "particle_core"},
+                                   std::pair{c.particle_removal_distance, "particle_removal_distance"}})
+    if (!(value >= 0 && std::isfinite(value)))
+      throw InputError(std::string("[aero] ") + key, 0, "expected a length >= 0 (0: the default)");
+  if (!(c.core_growth_factor > 0 && std::isfinite(c.core_growth_factor)))
+    throw InputError("[aero] core_growth_factor", 0, "expected a positive factor");
   v_inf_ = c.freestream.velocity();
   u_ref_ = c.reference_speed > 0 ? c.reference_speed : v_inf_.norm();
   if (!(u_ref_ > 0))
@@ -132,7 +147,9 @@ AeroSolver::AeroSolver(AeroConfig config)
     Sheet& s = sheets_[w];
     s.n_chord = l.n_chord;
     s.n_span = l.n_span;
-    s.capacity_rows = l.n_chord + (c.wake == WakeModel::none ? 0 : c.steps);
+    s.capacity_rows = l.n_chord + (c.wake == WakeModel::none        ? 0
+                                   : c.wake == WakeModel::particles ? std::min(c.lattice_rows + 1, c.steps)
+                                                                    : c.steps);
     const int nodes = (s.capacity_rows + 1) * (l.n_span + 1), padded = nodes + kernel_padding(l.n_span);
     for (auto* v : {&s.x, &s.y, &s.z, &s.span_bound, &s.stream_bound, &s.span_near, &s.stream_near, &s.span_shed,
                     &s.stream_shed, &s.span_far, &s.stream_far})
@@ -170,6 +187,14 @@ AeroSolver::AeroSolver(AeroConfig config)
   history_.reserve(c.steps);
   biot_savart_.reserve(max_nodes, max_cols);
   segment_scratch_.assign(omp_get_max_threads(), std::vector<double>(max_bound_segments));
+  if (c.wake == WakeModel::particles) {
+    particle_wake_ = std::make_unique<ParticleWake>(ParticleWakeSettings{c.tree_theta, c.viscosity, c.symmetric});
+    for (int w = 0; w < n_wings; ++w) {
+      last_converted_.emplace_back(c.wings[w].lattice.n_span, 0.0);
+      particle_spacing_.push_back(c.particle_spacing > 0 ? c.particle_spacing : default_particle_spacing(c.wings[w].lattice));
+      particle_core_.push_back(c.particle_core > 0 ? c.particle_core : particle_spacing_.back());
+    }
+  }
 }
 
 double AeroSolver::time() const { return config_.start_time + step_ * config_.dt; }
@@ -278,6 +303,19 @@ void AeroSolver::update_strengths(int w) {
   sheet_segment_strengths(g.subspan(bound, shed * ns), shed, ns, s.span_shed, s.stream_shed);
   const int far = std::max(s.wake_rows - 1, 0);
   sheet_segment_strengths(g.subspan(bound + shed * ns, far * ns), far, ns, s.span_far, s.stream_far);
+  if (particle_wake_ && s.wake_rows > 0) {
+    // The lattice's oldest line is also the leading side of the row made particles last (make_particles).
+    const int cols1 = ns + 1;
+    for (int j = 0; j < ns; ++j) {
+      const double behind = kInv4Pi * last_converted_[w][j];
+      if (s.wake_rows >= 2) {
+        s.span_far[far * cols1 + j] += behind;
+      } else {
+        s.span_near[(s.n_chord + 1) * cols1 + j] += behind;
+        s.span_shed[cols1 + j] += behind;
+      }
+    }
+  }
 }
 
 void AeroSolver::add_far_wake_view(int w) {
@@ -383,6 +421,7 @@ const AeroSolution& AeroSolver::solve(std::span<const WingShape> shapes) {
   }
   if (!views_.empty())
     biot_savart_.add(views_, targets_, config_.symmetric ? Images::both : Images::none, velocities_);
+  add_particle_velocity(targets_, velocities_);
   for (int w = 0; w < n_wings; ++w) {
     WingSolution& ws = solution_.wings[w];
     for (int q = 0; q < ws.lattice.panels(); ++q) {
@@ -549,6 +588,7 @@ void AeroSolver::add_vortex_force() {
   for (int w = 0; w < n_wings; ++w)
     add_sheet_views(w);
   biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
+  add_particle_velocity(targets_, velocities_);
 
   std::size_t k = 0;
   TotalLoads& tot = solution_.totals;
@@ -583,6 +623,89 @@ void AeroSolver::add_vortex_force() {
   }
 }
 
+namespace {
+// The nonzero segments of a sheet view (biot_savart.hpp), with its core.
+void append_segments(const SheetView& v, SegmentSet& out) {
+  const int cols1 = v.cols + 1;
+  auto node = [&](int k) { return Vec3(v.x[k], v.y[k], v.z[k]); };
+  for (int k = 0; k + 1 < v.nodes(); ++k)
+    if (v.span_strength[k] != 0) out.add(node(k), node(k + 1), v.span_strength[k], v.core_radius);
+  for (int k = 0; k < v.rows * cols1; ++k)
+    if (v.stream_strength[k] != 0) out.add(node(k), node(k + cols1), v.stream_strength[k], v.core_radius);
+}
+}  // namespace
+
+void AeroSolver::add_particle_velocity(std::span<const Vec3> points, std::span<Vec3> out) {
+  if (particle_wake_) particle_wake_->add_velocity(points, out);
+}
+
+// The particles' rates from themselves and from the whole lattice: views_ holds every sheet (commit()).
+double AeroSolver::particle_rates() {
+  lattice_segments_.clear();
+  for (const SheetView& v : views_) append_segments(v, lattice_segments_);
+  return particle_wake_->compute_rates(lattice_segments_);
+}
+
+// The oldest ring row of wing w's lattice wake becomes particles (docs/aero.md, "Vortex particles"). Every
+// wake line goes once, with its net strength: the row's trailing line (shared with the row made particles
+// before it) and its streamwise sides (each shared with the spanwise neighbour); its leading line stays the
+// lattice's oldest line and carries this row's share until the next row goes (update_strengths). A segment of
+// length l becomes ceil(l / spacing) particles of core sigma, sigma^2 = sigma_0^2 + 2 nu t_age (the spreading
+// since it was shed).
+void AeroSolver::make_particles(int w) {
+  Sheet& s = sheets_[w];
+  const int ns = s.n_span, cols1 = ns + 1, k = s.wake_rows - 1;  // ring row k, lines k (leading), k + 1
+  auto node = [&](int line, int j) {
+    const int n = (s.n_chord + line) * cols1 + j;
+    return Vec3(s.x[n], s.y[n], s.z[n]);
+  };
+  const double* g = s.gamma.data() + (s.n_chord + k) * ns;
+  const double spacing = particle_spacing_[w], sigma2 = particle_core_[w] * particle_core_[w];
+  auto core = [&](double age) { return std::sqrt(sigma2 + 2 * config_.viscosity * age); };
+  std::vector<double>& behind = last_converted_[w];
+  for (int j = 0; j < ns; ++j)
+    particle_wake_->add_segment(node(k + 1, j), node(k + 1, j + 1), behind[j] - g[j], spacing,
+                                core((k + 1) * config_.dt));
+  for (int j = 0; j <= ns; ++j)
+    particle_wake_->add_segment(node(k, j), node(k + 1, j), (j > 0 ? g[j - 1] : 0.0) - (j < ns ? g[j] : 0.0), spacing,
+                                core((k + 0.5) * config_.dt));
+  behind.assign(g, g + ns);
+  --s.wake_rows;
+}
+
+void AeroSolver::remove_far_particles() {
+  std::vector<Box> boxes;
+  for (const WingSolution& ws : solution_.wings) {
+    Box b{Vec3::Constant(HUGE_VAL), Vec3::Constant(-HUGE_VAL)};
+    for (const auto* points : {&ws.lattice.corners, &ws.lattice.ring_corners})
+      for (const Vec3& p : *points) {
+        b.lo = b.lo.cwiseMin(p);
+        b.hi = b.hi.cwiseMax(p);
+      }
+    boxes.push_back(b);
+    if (config_.symmetric) boxes.push_back({Vec3(b.lo.x(), -b.hi.y(), b.lo.z()), Vec3(b.hi.x(), -b.lo.y(), b.hi.z())});
+  }
+  particle_wake_->remove_far(boxes, config_.particle_removal_distance);
+}
+
+const ParticleField& AeroSolver::particles() const {
+  static const ParticleField kNone;
+  return particle_wake_ ? particle_wake_->particles() : kNone;
+}
+
+ParticleWakeSummary AeroSolver::particle_summary() const {
+  ParticleWakeSummary out;
+  if (!particle_wake_) return out;
+  const ParticleField& f = particle_wake_->particles();
+  out.particles = f.size();
+  out.total_vorticity = total_vorticity(f);
+  out.vorticity_drift = out.total_vorticity - (particle_wake_->added_vorticity() - particle_wake_->removed_vorticity());
+  out.linear_impulse = linear_impulse(f);
+  out.pair_evaluations = particle_wake_->counts().pairs;
+  out.cell_evaluations = particle_wake_->counts().cells;
+  return out;
+}
+
 void AeroSolver::commit(AeroSnapshot* snapshot) {
   if (!solved_ || solution_.step != step_) throw std::logic_error("AeroSolver::commit() without a solve of this step");
   const AeroConfig& c = config_;
@@ -592,25 +715,33 @@ void AeroSolver::commit(AeroSnapshot* snapshot) {
     targets_.clear();
     for (int w = 0; w < n_wings; ++w) {
       const Sheet& s = sheets_[w];
-      if (s.wake_rows + 1 > c.steps)
+      if (s.n_chord + s.wake_rows + 1 > s.capacity_rows)
         throw InputError("[aero] steps", 0, "the run is longer than the " + std::to_string(c.steps) + " steps preallocated");
       const int first = s.n_chord * (s.n_span + 1), last = (s.n_chord + s.wake_rows + 1) * (s.n_span + 1);
       for (int k = first; k < last; ++k) targets_.emplace_back(s.x[k], s.y[k], s.z[k]);
     }
     velocities_.assign(targets_.size(), Vec3::Zero());
-    if (c.wake == WakeModel::free) {
+    if (c.wake == WakeModel::free || c.wake == WakeModel::particles) {
       views_.clear();
       for (int w = 0; w < n_wings; ++w) {
         update_strengths(w);
         add_sheet_views(w);
       }
       biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
+      add_particle_velocity(targets_, velocities_);
       const double limit = c.blowup_speed_ratio * u_ref_;
       for (std::size_t k = 0; k < velocities_.size(); ++k) {
         const double speed = velocities_[k].norm();
         if (!(speed <= limit))
           throw NumericalError(step_label(step_, time()) + ": wake blow-up, induced speed " + std::to_string(speed) +
                                " m/s at a wake node exceeds " + std::to_string(c.blowup_speed_ratio) + " x U_ref");
+      }
+      if (particle_wake_) {
+        const double speed = particle_rates();
+        if (!(speed <= limit))
+          throw NumericalError(step_label(step_, time()) + ": particle wake blow-up, induced speed " +
+                               std::to_string(speed) + " m/s at a particle exceeds " +
+                               std::to_string(c.blowup_speed_ratio) + " x U_ref");
       }
     }
   }
@@ -640,6 +771,12 @@ void AeroSolver::commit(AeroSnapshot* snapshot) {
       std::copy(s.gamma.begin() + bound - s.n_span, s.gamma.begin() + bound, s.gamma.begin() + bound);
       ++s.wake_rows;
     }
+  }
+  if (particle_wake_) {
+    particle_wake_->advance(v_inf_, c.dt);
+    for (int w = 0; w < n_wings; ++w)
+      while (sheets_[w].wake_rows > c.lattice_rows) make_particles(w);
+    if (c.particle_removal_distance > 0) remove_far_particles();
   }
   ++step_;
   solved_ = false;

@@ -7,6 +7,7 @@
 // commit() then sheds the trailing-edge row of the last solve, convects the wake and records the loads.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "core/aero/aero_config.hpp"
 #include "core/aero/biot_savart.hpp"
 #include "core/aero/loads.hpp"
+#include "core/aero/particles/particle_wake.hpp"
 #include "core/aero/snapshot.hpp"
 #include "core/kinematics/wing_pose.hpp"
 
@@ -60,6 +62,17 @@ struct StepRecord {
   TotalLoads totals;
 };
 
+// The state of a particle wake (wake model particles) after the last commit.
+struct ParticleWakeSummary {
+  int particles = 0;
+  Vec3 total_vorticity = Vec3::Zero();   // sum alpha, m^3/s
+  Vec3 vorticity_drift = Vec3::Zero();   // sum alpha minus what creation added and removal took away: the
+                                         // change by stretching (and tree error), m^3/s
+  Vec3 linear_impulse = Vec3::Zero();    // 1/2 sum x x alpha of the particles, m^4/s
+  long long pair_evaluations = 0;        // of the tree sums so far: particle or segment and target
+  long long cell_evaluations = 0;        // multipole and target
+};
+
 class AeroSolver {
  public:
   // Checks the configuration (InputError naming the key) and preallocates the wake for config.steps.
@@ -97,6 +110,10 @@ class AeroSolver {
   long long factorizations() const { return factorizations_; }
   long long biot_savart_evaluations() const { return biot_savart_.evaluations(); }
 
+  // The particle wake's particles (none unless the wake model is particles) and its summary.
+  const ParticleField& particles() const;
+  ParticleWakeSummary particle_summary() const;
+
  private:
   // One wing's bound rings and wake as one vortex sheet (biot_savart.hpp): node rows 0..n_chord are the
   // bound ring corners (row n_chord the shed row), then the wake rows from newest to oldest.
@@ -116,6 +133,10 @@ class AeroSolver {
   void update_strengths(int w);  // the views' segment strengths from the sheet's ring strengths
   void add_far_wake_view(int w);  // to views_: the older wake rows (if any)
   void add_sheet_views(int w);    // to views_: the whole sheet, as the near and the far views
+  void add_particle_velocity(std::span<const Vec3> points, std::span<Vec3> out);  // particle wake: its share
+  double particle_rates();           // particle wake: rates from particles and lattice; the largest speed
+  void make_particles(int w);         // particle wake: the oldest lattice row of wing w becomes particles
+  void remove_far_particles();
   bool same_relative_geometry() const;
   void build_influence_matrix();
   void compute_loads();
@@ -152,6 +173,13 @@ class AeroSolver {
   AeroSolution solution_;
   bool solved_ = false;
   std::vector<StepRecord> history_;
+
+  // Wake model particles.
+  std::unique_ptr<ParticleWake> particle_wake_;
+  std::vector<std::vector<double>> last_converted_;  // per wing: ring strengths of the row last made particles,
+                                                     // which the lattice's oldest line still carries (n_span)
+  std::vector<double> particle_spacing_, particle_core_;  // per wing, m
+  SegmentSet lattice_segments_;                        // scratch: the lattice as the particles see it
 };
 
 }  // namespace flapsim

@@ -1,6 +1,6 @@
 // The particle wake's kernels against closed forms: the Gaussian blob's F and G (gaussian_blob.hpp) against
-// std::erf, exp_neg against std::exp, the tree's segment kernel against biot_savart.hpp, both stretching
-// terms against finite differences of the velocity, the multipoles against the direct sum, and the same
+// std::erf, exp_neg against std::exp, the tree's segment kernel against biot_savart.hpp, the stretching
+// term of particles and segments against finite differences of the velocity, the multipoles against the direct sum, and the same
 // bits for any thread count.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -137,9 +137,9 @@ TEST(TreeSum, DirectBlobSumMatchesBiotSavart) {
     EXPECT_LT((at(u.ux, u.uy, u.uz, k) - ref[k]).norm(), 1e-12 * scale) << k;
 }
 
-TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
-  // (grad u)^T a at targets of strength a, against central differences of the velocity (step 1e-5 of the
-  // core): within 1e-7 of the largest, for particles and for Rankine-cored segments, direct and mirrored.
+TEST(TreeSum, StretchingIsTheVelocityGradientAlongTheStrength) {
+  // (a . grad) u at targets of strength a, against central differences of the velocity (step 2e-6): within
+  // 1e-6, for particles and for Rankine-cored segments, direct and mirrored.
   const ParticleField f = random_blobs(50, 2, 0.5, 0.2);
   SegmentSet segs;
   std::mt19937 rng(3);
@@ -158,6 +158,7 @@ TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
   for (bool mirror : {false, true}) {
     const Points pts(p, a);
     const InducedField sb = induced(blobs, pts, 0.5, mirror), ss = induced(lines, pts, 0.5, mirror);
+    std::vector<Vec3> blob_fd(p.size(), Vec3::Zero()), line_fd(p.size(), Vec3::Zero());
     const double h = 2e-6;
     for (int axis = 0; axis < 3; ++axis) {
       std::vector<Vec3> plus = p, minus = p;
@@ -169,14 +170,13 @@ TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
       const InducedField bp = induced(blobs, pp, 0.5, mirror), bm = induced(blobs, pm, 0.5, mirror);
       const InducedField lp = induced(lines, pp, 0.5, mirror), lm = induced(lines, pm, 0.5, mirror);
       for (std::size_t k = 0; k < p.size(); ++k) {
-        const Vec3 dub = (at(bp.ux, bp.uy, bp.uz, k) - at(bm.ux, bm.uy, bm.uz, k)) / (2 * h);
-        const Vec3 dul = (at(lp.ux, lp.uy, lp.uz, k) - at(lm.ux, lm.uy, lm.uz, k)) / (2 * h);
-        const double blob_fd = a[k].dot(dub), line_fd = a[k].dot(dul);
-        const double blob = axis == 0 ? sb.sx[k] : axis == 1 ? sb.sy[k] : sb.sz[k];
-        const double line = axis == 0 ? ss.sx[k] : axis == 1 ? ss.sy[k] : ss.sz[k];
-        EXPECT_NEAR(blob, blob_fd, 1e-6 * (1 + std::abs(blob_fd))) << k << " axis " << axis << " mirror " << mirror;
-        EXPECT_NEAR(line, line_fd, 1e-6 * (1 + std::abs(line_fd))) << k << " axis " << axis << " mirror " << mirror;
+        blob_fd[k] += a[k][axis] * (at(bp.ux, bp.uy, bp.uz, k) - at(bm.ux, bm.uy, bm.uz, k)) / (2 * h);
+        line_fd[k] += a[k][axis] * (at(lp.ux, lp.uy, lp.uz, k) - at(lm.ux, lm.uy, lm.uz, k)) / (2 * h);
       }
+    }
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      EXPECT_LT((at(sb.sx, sb.sy, sb.sz, k) - blob_fd[k]).norm(), 1e-6 * (1 + blob_fd[k].norm())) << k << " mirror " << mirror;
+      EXPECT_LT((at(ss.sx, ss.sy, ss.sz, k) - line_fd[k]).norm(), 1e-6 * (1 + line_fd[k].norm())) << k << " mirror " << mirror;
     }
   }
 }
@@ -212,7 +212,7 @@ TEST(TreeSum, SegmentsMatchBiotSavart) {
 
 TEST(Multipole, ConvergesAtThirdOrder) {
   // A cluster of particles and segments (radius b about 0.14) seen from distance R through its quadrupole
-  // expansion about its centre: the relative error in u and in (grad u)^T a falls as (b / R)^3, the next
+  // expansion about its centre: the relative error in u and in (a . grad) u falls as (b / R)^3, the next
   // term of the expansion: doubling R divides it by 6 to 12, and at R = 1 it is below (b / R)^3 for the
   // velocity and 3 (b / R)^3 for the stretching.
   const ParticleField f = random_blobs(300, 4, 0.1, 0.002);
