@@ -65,8 +65,9 @@ struct AeroConfig {
                                 // the lattice wake's core growth
   double tree_theta = 0.5;      // opening angle of the tree code, (0, 1]: a cell of radius b at distance d is
                                 // summed by its multipoles when b < theta d (velocity error 6e-4 at 0.5)
-  double particle_spacing = 0;  // largest distance between the particles a wake segment becomes, m; 0: the
-                                // wing's median panel's shorter mid-line, each wing its own
+  double particle_spacing = 0;  // distance between the particles a wake segment becomes (its length over the
+                                // spacing, rounded, at least one), m; 0: the wing's median panel's shorter
+                                // mid-line, each wing its own
   double particle_core = 0;     // core radius sigma of a new particle, m; 0: its particle spacing
   double particle_removal_distance = 0;  // particles farther than this from every wing and image are
                                          // removed, m; 0: none are

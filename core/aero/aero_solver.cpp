@@ -650,8 +650,8 @@ double AeroSolver::particle_rates() {
 // wake line goes once, with its net strength: the row's trailing line (shared with the row made particles
 // before it) and its streamwise sides (each shared with the spanwise neighbour); its leading line stays the
 // lattice's oldest line and carries this row's share until the next row goes (update_strengths). A segment of
-// length l becomes ceil(l / spacing) particles of core sigma, sigma^2 = sigma_0^2 + 2 nu t_age (the spreading
-// since it was shed).
+// length l becomes l / spacing particles (rounded, at least one) of core sigma, sigma^2 = sigma_0^2 +
+// 2 nu t_age (the spreading since it was shed).
 void AeroSolver::make_particles(int w) {
   Sheet& s = sheets_[w];
   const int ns = s.n_span, cols1 = ns + 1, k = s.wake_rows - 1;  // ring row k, lines k (leading), k + 1

@@ -137,8 +137,8 @@ TEST(TreeSum, DirectBlobSumMatchesBiotSavart) {
     EXPECT_LT((at(u.ux, u.uy, u.uz, k) - ref[k]).norm(), 1e-12 * scale) << k;
 }
 
-TEST(TreeSum, StretchingIsTheVelocityGradientAlongTheStrength) {
-  // (a . grad) u at targets of strength a, against central differences of the velocity (step 2e-6): within
+TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
+  // (grad u)^T a at targets of strength a, against central differences of the velocity (step 2e-6): within
   // 1e-6, for particles and for Rankine-cored segments, direct and mirrored.
   const ParticleField f = random_blobs(50, 2, 0.5, 0.2);
   SegmentSet segs;
@@ -169,9 +169,9 @@ TEST(TreeSum, StretchingIsTheVelocityGradientAlongTheStrength) {
       const Points pp(plus), pm(minus);
       const InducedField bp = induced(blobs, pp, 0.5, mirror), bm = induced(blobs, pm, 0.5, mirror);
       const InducedField lp = induced(lines, pp, 0.5, mirror), lm = induced(lines, pm, 0.5, mirror);
-      for (std::size_t k = 0; k < p.size(); ++k) {
-        blob_fd[k] += a[k][axis] * (at(bp.ux, bp.uy, bp.uz, k) - at(bm.ux, bm.uy, bm.uz, k)) / (2 * h);
-        line_fd[k] += a[k][axis] * (at(lp.ux, lp.uy, lp.uz, k) - at(lm.ux, lm.uy, lm.uz, k)) / (2 * h);
+      for (std::size_t k = 0; k < p.size(); ++k) {  // component `axis` of (grad u)^T a: a . du/dx_axis
+        blob_fd[k][axis] = a[k].dot(at(bp.ux, bp.uy, bp.uz, k) - at(bm.ux, bm.uy, bm.uz, k)) / (2 * h);
+        line_fd[k][axis] = a[k].dot(at(lp.ux, lp.uy, lp.uz, k) - at(lm.ux, lm.uy, lm.uz, k)) / (2 * h);
       }
     }
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -212,7 +212,7 @@ TEST(TreeSum, SegmentsMatchBiotSavart) {
 
 TEST(Multipole, ConvergesAtThirdOrder) {
   // A cluster of particles and segments (radius b about 0.14) seen from distance R through its quadrupole
-  // expansion about its centre: the relative error in u and in (a . grad) u falls as (b / R)^3, the next
+  // expansion about its centre: the relative error in u and in (grad u)^T a falls as (b / R)^3, the next
   // term of the expansion: doubling R divides it by 6 to 12, and at R = 1 it is below (b / R)^3 for the
   // velocity and 3 (b / R)^3 for the stretching.
   const ParticleField f = random_blobs(300, 4, 0.1, 0.002);

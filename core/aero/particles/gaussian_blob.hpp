@@ -11,13 +11,12 @@
 // fraction of the blob's strength within rho sigma. Beyond 5 sigma a blob acts as a point vortex to 1.5e-5
 // in u and 1.4e-4 in grad u (kPointVortexRadius), which is where the tree sums it by multipoles.
 //
-// Stretching, classical scheme (W&L 1993, sec. 2.3): d alpha_p / dt = (alpha_p . grad) u(x_p), i.e. from q
-//   1/(4 pi) [F alpha_q x alpha_p - G (r . alpha_p) alpha_q x r].
-// It is the stretching of a material line element, so particles made from vortex-lattice segments (alpha =
-// Gamma l, along the segment) evolve as the filaments they were, and a closed filament's linear impulse is
-// conserved (tests/core/test_validation_particles.cpp). The transpose scheme (grad u)^T alpha conserves
-// sum alpha exactly, but rotates alpha off the filament: on two leapfrogging rings its impulse drifted
-// 20 times more (7.8e-3 against 3.5e-4 over 1000 steps) and it blew up where the classical one did not.
+// Stretching, transpose scheme (W&L 1993, sec. 2.3): d alpha_p / dt = (grad u)^T alpha_p, from particle q
+//   1/(4 pi) [F w - G (w . r) r],   w = alpha_p x alpha_q.
+// Its pairwise terms are antisymmetric, so for equal cores it conserves the total vorticity sum alpha
+// exactly. Chosen over the classical (alpha . grad) u, the stretching of a material line element, because
+// the classical scheme blew up in the peer case's tip vortices within a wing beat, where this one stays
+// bounded; the classical scheme keeps a deforming filament's impulse better (docs/aero.md).
 // Viscous diffusion by core spreading: d(sigma^2)/dt = 2 nu makes every blob the exact solution of the heat
 // equation, so a Gaussian (Lamb-Oseen) vortex spreads exactly (Leonard 1980, J. Comput. Phys. 37).
 //

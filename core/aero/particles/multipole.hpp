@@ -4,7 +4,7 @@
 // of total Gamma (B - A). With d = y - c the offset of a charge and X = x - c that of the target,
 //
 //   Phi_a(x) = sum alpha_a / |x - y| = m0_a / R - m1_ai D_i + 1/2 Q_aij D_ij + O((b / R)^3),
-//   u = 1/(4 pi) curl Phi,     (a . grad) u = 1/(4 pi) curl (H_a a) from the Hessians H_a of Phi_a,
+//   u = 1/(4 pi) curl Phi,     (grad u)^T a from the Hessians of Phi_a,
 //
 // m0_a = sum alpha_a, m1_ai = sum alpha_a d_i, Q_aij the traceless part of sum alpha_a (d_i d_j + h_i h_j / 3)
 // (h = (B - A) / 2 for a segment; the trace multiplies the Laplacian of 1/R and drops out), D_i.. the
@@ -29,7 +29,7 @@ void remove_trace(Multipole& m);
 
 namespace multipole_detail {
 
-// One component a of Phi: its gradient g and, when `stretch`, its Hessian times w (accumulated into hw).
+// One component a of Phi: its gradient g and, when `stretch`, the Hessian times w (accumulated into hw).
 [[gnu::always_inline]] inline void component(const double m, const double* p, const double* Q, double X, double Y,
                                              double Z, double iR3, double iR5, double iR7, double iR9, double* g,
                                              bool stretch, const double* w, double* hw) {
@@ -57,7 +57,7 @@ namespace multipole_detail {
 }  // namespace multipole_detail
 
 // Adds the velocity at offset (X, Y, Z) from the cell's centre (charges stored divided by 4 pi) and, with
-// kStretch, the stretching (a . grad) u of a target of strength a.
+// kStretch, the stretching (grad u)^T a of a target of strength a.
 template <bool kStretch>
 [[gnu::always_inline]] inline void add_multipole_field(const Multipole& m, double X, double Y, double Z, double ax, double ay,
                                             double az, double& ux, double& uy, double& uz, double& sx, double& sy,
@@ -65,19 +65,20 @@ template <bool kStretch>
   const double R2 = X * X + Y * Y + Z * Z;
   const double iR = 1.0 / std::sqrt(R2), iR2 = iR * iR, iR3 = iR * iR2, iR5 = iR3 * iR2, iR7 = iR5 * iR2,
                iR9 = iR7 * iR2;
-  const double w[3] = {ax, ay, az};
-  double g[3][3], hw[3][3] = {};
+  // w for component a is row a of the cross-product matrix of the target strength: (a x .)_a.
+  const double w[3][3] = {{0, -az, ay}, {az, 0, -ax}, {-ay, ax, 0}};
+  double g[3][3], hw[3] = {0, 0, 0};
 #pragma GCC unroll 3
   for (int a = 0; a < 3; ++a)
-    multipole_detail::component(m.m0[a], m.m1[a], m.q[a], X, Y, Z, iR3, iR5, iR7, iR9, g[a], kStretch, w, hw[a]);
-  // u = curl Phi / (4 pi) and (a . grad) u = curl (H a) / (4 pi); the charges are stored divided by 4 pi.
+    multipole_detail::component(m.m0[a], m.m1[a], m.q[a], X, Y, Z, iR3, iR5, iR7, iR9, g[a], kStretch, w[a], hw);
+  // u = curl Phi / (4 pi); the charges are stored divided by 4 pi.
   ux += g[2][1] - g[1][2];
   uy += g[0][2] - g[2][0];
   uz += g[1][0] - g[0][1];
   if (kStretch) {
-    sx += hw[2][1] - hw[1][2];
-    sy += hw[0][2] - hw[2][0];
-    sz += hw[1][0] - hw[0][1];
+    sx += hw[0];
+    sy += hw[1];
+    sz += hw[2];
   }
 }
 

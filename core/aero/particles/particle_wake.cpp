@@ -19,7 +19,7 @@ double Box::distance(const Vec3& p) const {
 void ParticleWake::add_segment(const Vec3& a, const Vec3& b, double gamma, double spacing, double core) {
   if (gamma == 0) return;  // e.g. the streamwise sides between rings of equal strength
   const Vec3 l = b - a;
-  const int pieces = std::max(1, static_cast<int>(std::ceil(l.norm() / spacing)));
+  const int pieces = std::max(1, static_cast<int>(std::lround(l.norm() / spacing)));
   const Vec3 alpha = gamma / pieces * l;
   for (int k = 0; k < pieces; ++k) {
     field_.add(a + (k + 0.5) / pieces * l, alpha, core);

@@ -1,5 +1,5 @@
 // The vortex particles of the particle wake (AeroConfig::wake = particles) and their dynamics: the tree
-// sums of their velocity at any points, their rates (velocity and the stretching (alpha . grad) u, from themselves,
+// sums of their velocity at any points, their rates (velocity and the stretching (grad u)^T alpha, from themselves,
 // the vortex lattice and the mirror images), second-order Adams-Bashforth steps, core spreading, creation
 // from wake segments and removal far from the wings. docs/aero.md, "Vortex particles".
 #pragma once
@@ -30,8 +30,8 @@ class ParticleWake {
 
   const ParticleField& particles() const { return field_; }
 
-  // The segment a -> b of circulation gamma becomes ceil(|b - a| / spacing) particles of core `core`, at the
-  // midpoints of equal pieces, each alpha = gamma (b - a) / pieces (none if gamma is 0).
+  // The segment a -> b of circulation gamma becomes |b - a| / spacing particles (rounded, at least one) of
+  // core `core`, at the midpoints of equal pieces, each alpha = gamma (b - a) / pieces (none if gamma is 0).
   void add_segment(const Vec3& a, const Vec3& b, double gamma, double spacing, double core);
 
   // out[k] += the velocity the particles (and images) induce at points[k].

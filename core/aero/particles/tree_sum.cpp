@@ -61,7 +61,7 @@ template <bool kStretch>
   }
 }
 
-// Particles: u += F alpha x r, stretching (a . grad) u += F alpha x a - G (r . a) alpha x r (gaussian_blob.hpp).
+// Particles: u += F alpha x r, stretching += F w - G (w . r) r with w = a x alpha (gaussian_blob.hpp).
 template <bool kStretch>
 [[gnu::always_inline]] inline void blob_group(const BlobTree& t, const Lists& l, Lanes& L) {
   far_cells<kStretch>(t, l, L);
@@ -78,18 +78,19 @@ template <bool kStretch>
         L.uy[i] += F * (az * dx - ax * dz);
         L.uz[i] += F * (ax * dy - ay * dx);
         if (kStretch) {
-          const double cx = ay * L.az[i] - az * L.ay[i], cy = az * L.ax[i] - ax * L.az[i], cz = ax * L.ay[i] - ay * L.ax[i];
-          const double ra = Gr * (dx * L.ax[i] + dy * L.ay[i] + dz * L.az[i]);
-          L.sx[i] += F * cx - ra * (ay * dz - az * dy);
-          L.sy[i] += F * cy - ra * (az * dx - ax * dz);
-          L.sz[i] += F * cz - ra * (ax * dy - ay * dx);
+          const double wx = L.ay[i] * az - L.az[i] * ay, wy = L.az[i] * ax - L.ax[i] * az,
+                       wz = L.ax[i] * ay - L.ay[i] * ax;
+          const double wr = Gr * (wx * dx + wy * dy + wz * dz);
+          L.sx[i] += F * wx - wr * dx;
+          L.sy[i] += F * wy - wr * dy;
+          L.sz[i] += F * wz - wr * dz;
         }
       }
     }
 }
 
 // Segments: biot_savart.hpp's u = g K c, c = r0 x r1, K = (r0 . r1 / n1 - r0 . r2 / n2) / D,
-// D = max(|c|^2, rc^2 |r0|^2); stretching (a . grad) u = g [K r0 x a + (a . grad K) c].
+// D = max(|c|^2, rc^2 |r0|^2); stretching (grad u)^T a = g [K a x r0 + (a . c) grad K].
 template <bool kStretch>
 [[gnu::always_inline]] inline void segment_group(const SegmentTree& t, const Lists& l, Lanes& L) {
   far_cells<kStretch>(t, l, L);
@@ -122,10 +123,10 @@ template <bool kStretch>
           const double kx = (ox * (i1 - i2) - e1 * r1x + e2 * r2x) * iD - f * (cy * oz - cz * oy);
           const double ky = (oy * (i1 - i2) - e1 * r1y + e2 * r2y) * iD - f * (cz * ox - cx * oz);
           const double kz = (oz * (i1 - i2) - e1 * r1z + e2 * r2z) * iD - f * (cx * oy - cy * ox);
-          const double ak = L.ax[i] * kx + L.ay[i] * ky + L.az[i] * kz;
-          L.sx[i] += g * (K * (oy * L.az[i] - oz * L.ay[i]) + ak * cx);
-          L.sy[i] += g * (K * (oz * L.ax[i] - ox * L.az[i]) + ak * cy);
-          L.sz[i] += g * (K * (ox * L.ay[i] - oy * L.ax[i]) + ak * cz);
+          const double ac = L.ax[i] * cx + L.ay[i] * cy + L.az[i] * cz;
+          L.sx[i] += g * (K * (L.ay[i] * oz - L.az[i] * oy) + ac * kx);
+          L.sy[i] += g * (K * (L.az[i] * ox - L.ax[i] * oz) + ac * ky);
+          L.sz[i] += g * (K * (L.ax[i] * oy - L.ay[i] * ox) + ac * kz);
         }
       }
     }

@@ -28,7 +28,7 @@ struct TargetGroups {
 };
 TargetGroups group_targets(std::span<const double> x, std::span<const double> y, std::span<const double> z);
 
-// Points to evaluate at; with strengths (particles) the stretching (alpha . grad) u is evaluated too.
+// Points to evaluate at; with strengths (particles) the stretching (grad u)^T alpha is evaluated too.
 struct TreeTargets {
   std::span<const double> x, y, z;
   std::span<const double> ax, ay, az;  // empty: points without strength
@@ -39,7 +39,7 @@ struct TreeTargets {
 // Sums at the targets, in the targets' order.
 struct InducedField {
   std::vector<double> ux, uy, uz;  // velocity, m/s
-  std::vector<double> sx, sy, sz;  // stretching (alpha . grad) u, m^3/s^2 (targets with strengths)
+  std::vector<double> sx, sy, sz;  // stretching (grad u)^T alpha, m^3/s^2 (targets with strengths)
   void assign(int n, bool stretching);
 };
 
