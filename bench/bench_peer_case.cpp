@@ -1,6 +1,7 @@
 // The peer case (docs/performance.md): a flat rectangular plate, chord 18.4 mm, half span 48.4 mm, mirror
 // symmetric with the root chord shared, 6 x 12 panels per half, flapping about the root chord (x axis)
-// with phi = 50 deg sin(2 pi 22.2 t) in a 3.36 m/s stream, rho = 1.225, dt = 9.127e-4 s, free wake.
+// with phi = 50 deg sin(2 pi 22.2 t) in a 3.36 m/s stream, rho = 1.225, dt = 9.127e-4 s, free wake; and the
+// same with the particle wake (issue 13) over 3, 10 and 20 beats.
 // Run: build/bench/bench_peer_case --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -13,7 +14,7 @@ namespace {
 
 using namespace flapsim;
 
-AeroConfig peer_case(int steps) {
+AeroConfig peer_case(int steps, WakeModel wake = WakeModel::free) {
   AeroConfig c;
   const Lattice lattice = make_lattice(Planform::rectangle(0.0484, 0.0184), {6, 12, Spacing::Uniform, Spacing::Uniform});
   auto motion = std::make_shared<RootAngleMotion>(RootAngleMotion::Angles{
@@ -25,9 +26,24 @@ AeroConfig peer_case(int steps) {
   c.density = 1.225;
   c.dt = 9.127e-4;
   c.steps = steps;
-  c.wake = WakeModel::free;
+  c.wake = wake;
   c.core_radius = default_core_radius(lattice);
   return c;
+}
+
+constexpr double kPeriod = 1 / 22.2;
+
+// Mean and rms of the total lift over the last wing beat of a run, N.
+void last_beat_lift(const AeroSolver& solver, benchmark::State& state) {
+  const auto& h = solver.history();
+  const int per_beat = static_cast<int>(std::lround(kPeriod / solver.config().dt));
+  double mean = 0, square = 0;
+  for (std::size_t k = h.size() - per_beat; k < h.size(); ++k) {
+    mean += h[k].totals.lift / per_beat;
+    square += h[k].totals.lift * h[k].totals.lift / per_beat;
+  }
+  state.counters["last_beat_mean_lift_N"] = mean;
+  state.counters["last_beat_rms_lift_N"] = std::sqrt(square);
 }
 
 // The whole run, set-up included; 149 steps are 3 wing beats.
@@ -43,11 +59,36 @@ void BM_PeerCase(benchmark::State& state) {
       solver.commit();
     }
     evaluations = solver.biot_savart_evaluations();
+    if (steps >= 149) last_beat_lift(solver, state);
   }
   benchmark::DoNotOptimize(lift);
   state.counters["threads"] = threads;
   state.counters["steps"] = steps;
   state.counters["biot_savart_evals"] = static_cast<double>(evaluations);
+}
+
+// The particle wake, one thread, `beats` wing beats (149 steps are 3), default settings except the removal
+// distance in mm (0: the default, one span).
+void BM_PeerCaseParticles(benchmark::State& state) {
+  omp_set_num_threads(1);
+  const int beats = static_cast<int>(state.range(0));
+  const int steps = static_cast<int>(std::lround(beats * kPeriod / 9.127e-4)) + 1;
+  AeroConfig c = peer_case(steps, WakeModel::particles);
+  c.particle_removal_distance = 1e-3 * static_cast<double>(state.range(1));
+  ParticleWakeSummary summary;
+  for (auto _ : state) {
+    AeroSolver solver(c);
+    for (int k = 0; k < steps; ++k) {
+      solver.solve();
+      solver.commit();
+    }
+    summary = solver.particle_summary();
+    last_beat_lift(solver, state);
+  }
+  state.counters["beats"] = beats;
+  state.counters["particles"] = summary.particles;
+  state.counters["pairs"] = static_cast<double>(summary.pair_evaluations);
+  state.counters["cells"] = static_cast<double>(summary.cell_evaluations);
 }
 
 BENCHMARK(BM_PeerCase)->Args({1, 149})->Args({2, 149})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
@@ -59,6 +100,24 @@ BENCHMARK(BM_PeerCase)
     ->Args({1, 300})
     ->Args({1, 400})
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+BENCHMARK(BM_PeerCaseParticles)
+    ->Args({3, 0})
+    ->Args({10, 0})
+    ->Args({20, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(1);
+// The removal distance's effect on the loads and the cost, 3 beats (0: the default, 97 mm).
+BENCHMARK(BM_PeerCaseParticles)
+    ->Args({3, 50})
+    ->Args({3, 150})
+    ->Args({3, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Iterations(1);
 

@@ -68,9 +68,10 @@ struct AeroConfig {
   double particle_spacing = 0;  // distance between the particles a wake segment becomes (its length over the
                                 // spacing, rounded, at least one), m; 0: the wing's median panel's shorter
                                 // mid-line, each wing its own
-  double particle_core = 0;     // core radius sigma of a new particle, m; 0: its particle spacing
+  double particle_core = 0;     // core radius sigma of a new particle, m; 0: 1.5 times its particle spacing
   double particle_removal_distance = 0;  // particles farther than this from every wing and image are
-                                         // removed, m; 0: none are
+                                         // removed, m; 0: one span (twice the largest distance of a lattice
+                                         // corner from its wing's root hinge); infinity: none are
   bool core_growth = false;     // lattice wake cores grow with age (Squire): r_c^2 = r_0^2 + 4 a nu t_age
   double core_growth_factor = 1.25643;  // a: Lamb-Oseen's, whose swirl peaks at r = 1.12091 sqrt(4 nu t)
 };
@@ -84,5 +85,8 @@ double default_core_radius(const Lattice& wing);
 double default_wake_core_radius(const Lattice& wing);
 // The default particle spacing: the median panel's shorter mid-line.
 double default_particle_spacing(const Lattice& wing);
+// The default removal distance of the particle wake: one span, twice the largest distance of a corner of
+// a wing's lattice from its root hinge (the origin of its {a}).
+double default_particle_removal_distance(const std::vector<AeroWing>& wings);
 
 }  // namespace flapsim

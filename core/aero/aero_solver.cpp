@@ -15,6 +15,11 @@ namespace {
 
 const Mat3 kMirror = mirror_y();
 constexpr double kInv4Pi = 0.25 / M_PI;
+// A new particle's core over its spacing. Overlapping cores make a smooth sheet; 1.5 also keeps the cores'
+// turnover slow against the step: a particle of strength Gamma h turns its neighbours at about
+// Gamma h / ((2 pi)^(3/2) sigma^3) per second, 0.2 / dt for the moth and the peer case, where cores of one
+// spacing (0.6 / dt) let the wake blow up within five wing beats (docs/aero.md).
+constexpr double kParticleOverlap = 1.5;
 
 std::string wing_label(const AeroWing& w, int index) {
   return "wing " + std::to_string(index + 1) + (w.name.empty() ? "" : " '" + w.name + "'");
@@ -76,6 +81,13 @@ double default_particle_spacing(const Lattice& l) {
 
 double default_wake_core_radius(const Lattice& l) { return 0.25 * default_particle_spacing(l); }
 
+double default_particle_removal_distance(const std::vector<AeroWing>& wings) {
+  double reach = 0;
+  for (const AeroWing& w : wings)
+    for (const Vec3& c : w.lattice.corners) reach = std::max(reach, c.norm());
+  return 2 * reach;
+}
+
 namespace {
 // The configuration with its wings checked and its defaults filled in: core radius 0 means the smallest
 // default of the wings.
@@ -97,6 +109,7 @@ AeroConfig with_defaults(AeroConfig c) {
     for (const AeroWing& w : c.wings) c.wake_core_radius = std::min(c.wake_core_radius, default_wake_core_radius(w.lattice));
     c.wake_core_radius = std::max(c.wake_core_radius, c.core_radius);
   }
+  if (c.particle_removal_distance == 0) c.particle_removal_distance = default_particle_removal_distance(c.wings);
   return c;
 }
 }  // namespace
@@ -118,10 +131,11 @@ AeroSolver::AeroSolver(AeroConfig config)
     throw InputError("[aero] viscosity", 0, "expected a kinematic viscosity >= 0 (m^2/s)");
   if (!(c.tree_theta > 0 && c.tree_theta <= 1))
     throw InputError("[aero] tree_theta", 0, "expected an opening angle in (0, 1]");
-  for (const auto& [value, key] : {std::pair{c.particle_spacing, "particle_spacing"}, std::pair{c.particle_core, "particle_core"},
-                                   std::pair{c.particle_removal_distance, "particle_removal_distance"}})
+  for (const auto& [value, key] : {std::pair{c.particle_spacing, "particle_spacing"}, std::pair{c.particle_core, "particle_core"}})
     if (!(value >= 0 && std::isfinite(value)))
       throw InputError(std::string("[aero] ") + key, 0, "expected a length >= 0 (0: the default)");
+  if (!(c.particle_removal_distance > 0))
+    throw InputError("[aero] particle_removal_distance", 0, "expected a positive distance (0: the default; infinity: keep all)");
   if (!(c.core_growth_factor > 0 && std::isfinite(c.core_growth_factor)))
     throw InputError("[aero] core_growth_factor", 0, "expected a positive factor");
   v_inf_ = c.freestream.velocity();
@@ -192,7 +206,7 @@ AeroSolver::AeroSolver(AeroConfig config)
     for (int w = 0; w < n_wings; ++w) {
       last_converted_.emplace_back(c.wings[w].lattice.n_span, 0.0);
       particle_spacing_.push_back(c.particle_spacing > 0 ? c.particle_spacing : default_particle_spacing(c.wings[w].lattice));
-      particle_core_.push_back(c.particle_core > 0 ? c.particle_core : particle_spacing_.back());
+      particle_core_.push_back(c.particle_core > 0 ? c.particle_core : kParticleOverlap * particle_spacing_.back());
     }
   }
 }
@@ -624,14 +638,16 @@ void AeroSolver::add_vortex_force() {
 }
 
 namespace {
-// The nonzero segments of a sheet view (biot_savart.hpp), with its core.
+// The segments of a sheet view (biot_savart.hpp) with a strength and a length (a pointed tip's chord has
+// none), with its core.
 void append_segments(const SheetView& v, SegmentSet& out) {
   const int cols1 = v.cols + 1;
   auto node = [&](int k) { return Vec3(v.x[k], v.y[k], v.z[k]); };
-  for (int k = 0; k + 1 < v.nodes(); ++k)
-    if (v.span_strength[k] != 0) out.add(node(k), node(k + 1), v.span_strength[k], v.core_radius);
-  for (int k = 0; k < v.rows * cols1; ++k)
-    if (v.stream_strength[k] != 0) out.add(node(k), node(k + cols1), v.stream_strength[k], v.core_radius);
+  auto add = [&](int a, int b, double strength) {
+    if (strength != 0 && node(a) != node(b)) out.add(node(a), node(b), strength, v.core_radius);
+  };
+  for (int k = 0; k + 1 < v.nodes(); ++k) add(k, k + 1, v.span_strength[k]);
+  for (int k = 0; k < v.rows * cols1; ++k) add(k, k + cols1, v.stream_strength[k]);
 }
 }  // namespace
 
@@ -666,7 +682,10 @@ void AeroSolver::make_particles(int w) {
   for (int j = 0; j < ns; ++j)
     particle_wake_->add_segment(node(k + 1, j), node(k + 1, j + 1), behind[j] - g[j], spacing,
                                 core((k + 1) * config_.dt));
-  for (int j = 0; j <= ns; ++j)
+  // A joined root's streamwise sides cancel with their images (as the lattice's do): no particles, which
+  // would sit on the symmetry plane as null pairs with their images.
+  const int first = config_.symmetric && config_.root_joined ? 1 : 0;
+  for (int j = first; j <= ns; ++j)
     particle_wake_->add_segment(node(k, j), node(k + 1, j), (j > 0 ? g[j - 1] : 0.0) - (j < ns ? g[j] : 0.0), spacing,
                                 core((k + 0.5) * config_.dt));
   behind.assign(g, g + ns);
@@ -776,7 +795,7 @@ void AeroSolver::commit(AeroSnapshot* snapshot) {
     particle_wake_->advance(v_inf_, c.dt);
     for (int w = 0; w < n_wings; ++w)
       while (sheets_[w].wake_rows > c.lattice_rows) make_particles(w);
-    if (c.particle_removal_distance > 0) remove_far_particles();
+    if (std::isfinite(c.particle_removal_distance)) remove_far_particles();
   }
   ++step_;
   solved_ = false;

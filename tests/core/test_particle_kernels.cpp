@@ -1,6 +1,6 @@
 // The particle wake's kernels against closed forms: the Gaussian blob's F and G (gaussian_blob.hpp) against
-// std::erf, exp_neg against std::exp, the tree's segment kernel against biot_savart.hpp, the stretching
-// term of particles and segments against finite differences of the velocity, the multipoles against the direct sum, and the same
+// std::erf, exp_neg against std::exp, the tree's segment kernel against biot_savart.hpp, the velocity
+// gradient of particles and segments against finite differences of the velocity, the multipoles against the direct sum, and the same
 // bits for any thread count.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -56,29 +56,25 @@ ParticleField random_blobs(int n, unsigned seed, double spread, double sigma) {
 }
 
 struct Points {
-  std::vector<double> x, y, z, ax, ay, az;
+  std::vector<double> x, y, z;
   TargetGroups groups;
-  explicit Points(const std::vector<Vec3>& p, const std::vector<Vec3>& a = {}) {
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      x.push_back(p[k].x());
-      y.push_back(p[k].y());
-      z.push_back(p[k].z());
-      if (!a.empty()) {
-        ax.push_back(a[k].x());
-        ay.push_back(a[k].y());
-        az.push_back(a[k].z());
-      }
+  bool gradient = false;
+  explicit Points(const std::vector<Vec3>& p, bool with_gradient = false) : gradient(with_gradient) {
+    for (const Vec3& q : p) {
+      x.push_back(q.x());
+      y.push_back(q.y());
+      z.push_back(q.z());
     }
     groups = group_targets(x, y, z);
   }
-  TreeTargets targets() const { return {x, y, z, ax, ay, az, &groups}; }
+  TreeTargets targets() const { return {x, y, z, &groups, gradient}; }
   int size() const { return static_cast<int>(x.size()); }
 };
 
 template <class Tree>
 InducedField induced(const Tree& tree, const Points& pts, double theta, bool mirror = false) {
   InducedField out;
-  out.assign(pts.size(), !pts.ax.empty());
+  out.assign(pts.size(), pts.gradient);
   add_induced(tree, pts.targets(), {theta, mirror}, out);
   return out;
 }
@@ -137,9 +133,9 @@ TEST(TreeSum, DirectBlobSumMatchesBiotSavart) {
     EXPECT_LT((at(u.ux, u.uy, u.uz, k) - ref[k]).norm(), 1e-12 * scale) << k;
 }
 
-TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
-  // (grad u)^T a at targets of strength a, against central differences of the velocity (step 2e-6): within
-  // 1e-6, for particles and for Rankine-cored segments, direct and mirrored.
+TEST(TreeSum, GradientMatchesFiniteDifferences) {
+  // du_i/dx_j against central differences of the velocity (step 2e-6): within 1e-6 of the largest entry,
+  // for particles and for Rankine-cored segments, direct and mirrored.
   const ParticleField f = random_blobs(50, 2, 0.5, 0.2);
   SegmentSet segs;
   std::mt19937 rng(3);
@@ -148,17 +144,13 @@ TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
     const Vec3 a(u(rng), u(rng), u(rng));
     segs.add(a, a + 0.3 * Vec3(u(rng), u(rng), u(rng)), u(rng), 0.02);
   }
-  std::vector<Vec3> p, a;
-  for (int k = 0; k < 30; ++k) {
-    p.push_back(Vec3(u(rng), u(rng) + 0.7, u(rng)));
-    a.push_back(Vec3(u(rng), u(rng), u(rng)));
-  }
+  std::vector<Vec3> p;
+  for (int k = 0; k < 30; ++k) p.push_back(Vec3(u(rng), u(rng) + 0.7, u(rng)));
   const BlobTree blobs = build_blob_tree(f, f.size());
   const SegmentTree lines = build_segment_tree(segs, segs.size());
   for (bool mirror : {false, true}) {
-    const Points pts(p, a);
-    const InducedField sb = induced(blobs, pts, 0.5, mirror), ss = induced(lines, pts, 0.5, mirror);
-    std::vector<Vec3> blob_fd(p.size(), Vec3::Zero()), line_fd(p.size(), Vec3::Zero());
+    const Points pts(p, true);
+    const InducedField gb = induced(blobs, pts, 0.5, mirror), gl = induced(lines, pts, 0.5, mirror);
     const double h = 2e-6;
     for (int axis = 0; axis < 3; ++axis) {
       std::vector<Vec3> plus = p, minus = p;
@@ -169,14 +161,14 @@ TEST(TreeSum, StretchingIsTheTransposedVelocityGradient) {
       const Points pp(plus), pm(minus);
       const InducedField bp = induced(blobs, pp, 0.5, mirror), bm = induced(blobs, pm, 0.5, mirror);
       const InducedField lp = induced(lines, pp, 0.5, mirror), lm = induced(lines, pm, 0.5, mirror);
-      for (std::size_t k = 0; k < p.size(); ++k) {  // component `axis` of (grad u)^T a: a . du/dx_axis
-        blob_fd[k][axis] = a[k].dot(at(bp.ux, bp.uy, bp.uz, k) - at(bm.ux, bm.uy, bm.uz, k)) / (2 * h);
-        line_fd[k][axis] = a[k].dot(at(lp.ux, lp.uy, lp.uz, k) - at(lm.ux, lm.uy, lm.uz, k)) / (2 * h);
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const Vec3 db = (at(bp.ux, bp.uy, bp.uz, k) - at(bm.ux, bm.uy, bm.uz, k)) / (2 * h);
+        const Vec3 dl = (at(lp.ux, lp.uy, lp.uz, k) - at(lm.ux, lm.uy, lm.uz, k)) / (2 * h);
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(gb.grad[3 * i + axis][k], db[i], 1e-6 * (1 + db.norm())) << k << " " << i << axis << " mirror " << mirror;
+          EXPECT_NEAR(gl.grad[3 * i + axis][k], dl[i], 1e-6 * (1 + dl.norm())) << k << " " << i << axis << " mirror " << mirror;
+        }
       }
-    }
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      EXPECT_LT((at(sb.sx, sb.sy, sb.sz, k) - blob_fd[k]).norm(), 1e-6 * (1 + blob_fd[k].norm())) << k << " mirror " << mirror;
-      EXPECT_LT((at(ss.sx, ss.sy, ss.sz, k) - line_fd[k]).norm(), 1e-6 * (1 + line_fd[k].norm())) << k << " mirror " << mirror;
     }
   }
 }
@@ -212,9 +204,9 @@ TEST(TreeSum, SegmentsMatchBiotSavart) {
 
 TEST(Multipole, ConvergesAtThirdOrder) {
   // A cluster of particles and segments (radius b about 0.14) seen from distance R through its quadrupole
-  // expansion about its centre: the relative error in u and in (grad u)^T a falls as (b / R)^3, the next
-  // term of the expansion: doubling R divides it by 6 to 12, and at R = 1 it is below (b / R)^3 for the
-  // velocity and 3 (b / R)^3 for the stretching.
+  // expansion about its centre: the relative error in u and in grad u falls as (b / R)^3, the next term of
+  // the expansion: doubling R divides it by 6 to 12, and at R = 1 it is below (b / R)^3 for the velocity and
+  // 3 (b / R)^3 for the gradient.
   const ParticleField f = random_blobs(300, 4, 0.1, 0.002);
   SegmentSet segs;
   for (int k = 0; k < 20; ++k)
@@ -236,55 +228,48 @@ TEST(Multipole, ConvergesAtThirdOrder) {
   for (int p = 0; p < f.size(); ++p) b = std::max(b, f.position(p).norm());
   const BlobTree blobs = build_blob_tree(f, f.size());
   const SegmentTree lines = build_segment_tree(segs, segs.size());
-  double previous_u = 0, previous_s = 0;
+  double previous_u = 0, previous_g = 0;
   for (double R : {0.5, 1.0, 2.0}) {
-    std::vector<Vec3> p, a;
-    for (int k = 0; k < 16; ++k) {
-      const double t = 0.4 * k;
-      p.push_back(R * Vec3(std::cos(t), std::sin(t), 0.3));
-      a.push_back(Vec3(1, 0.5, -0.2));
-    }
-    const Points pts(p, a);
+    std::vector<Vec3> p;
+    for (int k = 0; k < 16; ++k) p.push_back(R * Vec3(std::cos(0.4 * k), std::sin(0.4 * k), 0.3));
+    const Points pts(p, true);
     InducedField e = induced(blobs, pts, 0.5);
     add_induced(lines, pts.targets(), {0.5, false}, e);
-    double error_u = 0, error_s = 0, scale_u = 0, scale_s = 0;
+    double error_u = 0, error_g = 0, scale_u = 0, scale_g = 0;
     for (int k = 0; k < 16; ++k) {
-      double u[3] = {0, 0, 0}, s[3] = {0, 0, 0};
-      add_multipole_field<true>(m, p[k].x(), p[k].y(), p[k].z(), a[k].x(), a[k].y(), a[k].z(), u[0], u[1], u[2], s[0],
-                                s[1], s[2]);
-      error_u = std::max(error_u, (Vec3(u[0], u[1], u[2]) - at(e.ux, e.uy, e.uz, k)).norm());
-      error_s = std::max(error_s, (Vec3(s[0], s[1], s[2]) - at(e.sx, e.sy, e.sz, k)).norm());
+      const PointField q = multipole_field<true>(m, p[k].x(), p[k].y(), p[k].z());
+      error_u = std::max(error_u, (Vec3(q.u[0], q.u[1], q.u[2]) - at(e.ux, e.uy, e.uz, k)).norm());
       scale_u = std::max(scale_u, at(e.ux, e.uy, e.uz, k).norm());
-      scale_s = std::max(scale_s, at(e.sx, e.sy, e.sz, k).norm());
+      for (int c = 0; c < 9; ++c) {
+        error_g = std::max(error_g, std::abs(q.J[c] - e.grad[c][k]));
+        scale_g = std::max(scale_g, std::abs(e.grad[c][k]));
+      }
     }
     error_u /= scale_u;
-    error_s /= scale_s;
+    error_g /= scale_g;
     if (previous_u > 0) {
       EXPECT_GT(previous_u / error_u, 6.0) << "R " << R;
       EXPECT_LT(previous_u / error_u, 12.0) << "R " << R;
-      EXPECT_GT(previous_s / error_s, 6.0) << "R " << R;
-      EXPECT_LT(previous_s / error_s, 12.0) << "R " << R;
+      EXPECT_GT(previous_g / error_g, 6.0) << "R " << R;
+      EXPECT_LT(previous_g / error_g, 12.0) << "R " << R;
     }
     if (R == 1.0) {
       EXPECT_LT(error_u, std::pow(b / R, 3));
-      EXPECT_LT(error_s, 3 * std::pow(b / R, 3));
+      EXPECT_LT(error_g, 3 * std::pow(b / R, 3));
     }
     previous_u = error_u;
-    previous_s = error_s;
+    previous_g = error_g;
   }
 }
 
 TEST(TreeSum, SameBitsForAnyThreadCount) {
-  // Velocities and stretching of 3000 particles at themselves (tree, theta 0.5) and at their mirror
+  // Velocities and their gradients at 3000 particles (tree, theta 0.5) from the particles and their mirror
   // images: memcmp-equal with 1, 2 and 3 threads.
   const ParticleField f = random_blobs(3000, 5, 1.0, 0.03);
   const BlobTree tree = build_blob_tree(f, 16);
-  std::vector<Vec3> p, a;
-  for (int k = 0; k < f.size(); ++k) {
-    p.push_back(f.position(k));
-    a.push_back(f.strength(k));
-  }
-  const Points pts(p, a);
+  std::vector<Vec3> p;
+  for (int k = 0; k < f.size(); ++k) p.push_back(f.position(k));
+  const Points pts(p, true);
   const int saved = omp_get_max_threads();
   std::vector<InducedField> results;
   for (int threads : {1, 2, 3}) {
@@ -294,8 +279,11 @@ TEST(TreeSum, SameBitsForAnyThreadCount) {
     results.push_back(u);
   }
   omp_set_num_threads(saved);
-  for (int r = 1; r < 3; ++r)
-    for (auto member : {&InducedField::ux, &InducedField::uy, &InducedField::uz, &InducedField::sx,
-                        &InducedField::sy, &InducedField::sz})
-      EXPECT_EQ(std::memcmp((results[0].*member).data(), (results[r].*member).data(), f.size() * sizeof(double)), 0);
+  const std::size_t bytes = f.size() * sizeof(double);
+  for (int r = 1; r < 3; ++r) {
+    EXPECT_EQ(std::memcmp(results[0].ux.data(), results[r].ux.data(), bytes), 0);
+    EXPECT_EQ(std::memcmp(results[0].uy.data(), results[r].uy.data(), bytes), 0);
+    EXPECT_EQ(std::memcmp(results[0].uz.data(), results[r].uz.data(), bytes), 0);
+    for (int e = 0; e < 9; ++e) EXPECT_EQ(std::memcmp(results[0].grad[e].data(), results[r].grad[e].data(), bytes), 0);
+  }
 }

@@ -81,7 +81,7 @@ TEST(ValidationParticles, LambOseenVortexSpreadsExactly) {
     z.push_back(0.01 * a0);
   }
   const TargetGroups groups = group_targets(x, y, z);
-  const TreeTargets targets{x, y, z, {}, {}, {}, &groups};
+  const TreeTargets targets{x, y, z, &groups};
   std::vector<double> wx(x.size()), wy(x.size()), wz(x.size());
   add_vorticity(tree, targets, wx, wy, wz);
   InducedField u;
@@ -130,20 +130,17 @@ TEST(ValidationParticles, InviscidFieldKeepsItsInvariants) {
 TEST(ValidationParticles, TreeMatchesTheDirectSumOnARolledSheet) {
   // 20 000 particles of a rolled-up trailing sheet (tests/support/rolled_sheet.hpp), the tree at the default
   // theta against the direct sum at every tenth particle: relative velocity error (2-norm over the
-  // particles) at most 1e-3, as issue 13 asks; the stretching term too.
+  // particles) at most 1e-3, as issue 13 asks; the velocity gradient too.
   const ParticleField f = test::rolled_sheet(50, 200);
   ASSERT_EQ(f.size(), 20000);
-  std::vector<double> x, y, z, ax, ay, az;
+  std::vector<double> x, y, z;
   for (int p = 0; p < f.size(); p += 10) {
     x.push_back(f.x[p]);
     y.push_back(f.y[p]);
     z.push_back(f.z[p]);
-    ax.push_back(f.ax[p]);
-    ay.push_back(f.ay[p]);
-    az.push_back(f.az[p]);
   }
   const TargetGroups groups = group_targets(x, y, z);
-  const TreeTargets targets{x, y, z, ax, ay, az, &groups};
+  const TreeTargets targets{x, y, z, &groups, true};
   const int n = static_cast<int>(x.size());
   InducedField direct, tree;
   direct.assign(n, true);
@@ -151,17 +148,18 @@ TEST(ValidationParticles, TreeMatchesTheDirectSumOnARolledSheet) {
   const double theta = AeroConfig{}.tree_theta;
   add_induced(build_blob_tree(f, f.size()), targets, {theta, false}, direct);
   const TreeSumCounts counts = add_induced(build_blob_tree(f, 16), targets, {theta, false}, tree);
-  double du = 0, u = 0, ds = 0, s = 0;
+  double du = 0, u = 0, dg = 0, g = 0;
   for (int k = 0; k < n; ++k) {
     const Vec3 ud(direct.ux[k], direct.uy[k], direct.uz[k]), ut(tree.ux[k], tree.uy[k], tree.uz[k]);
-    const Vec3 sd(direct.sx[k], direct.sy[k], direct.sz[k]), st(tree.sx[k], tree.sy[k], tree.sz[k]);
     du += (ut - ud).squaredNorm();
     u += ud.squaredNorm();
-    ds += (st - sd).squaredNorm();
-    s += sd.squaredNorm();
+    for (int e = 0; e < 9; ++e) {
+      dg += (tree.grad[e][k] - direct.grad[e][k]) * (tree.grad[e][k] - direct.grad[e][k]);
+      g += direct.grad[e][k] * direct.grad[e][k];
+    }
   }
   EXPECT_LT(std::sqrt(du / u), 1e-3);
-  EXPECT_LT(std::sqrt(ds / s), 1e-3);
+  EXPECT_LT(std::sqrt(dg / g), 1e-3);
   EXPECT_GT(counts.cells, 0);                          // multipoles were used
   EXPECT_LT(counts.pairs, 0.2 * double(n) * f.size());  // and saved most of the direct work
 }

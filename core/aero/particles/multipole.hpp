@@ -4,7 +4,7 @@
 // of total Gamma (B - A). With d = y - c the offset of a charge and X = x - c that of the target,
 //
 //   Phi_a(x) = sum alpha_a / |x - y| = m0_a / R - m1_ai D_i + 1/2 Q_aij D_ij + O((b / R)^3),
-//   u = 1/(4 pi) curl Phi,     (grad u)^T a from the Hessians of Phi_a,
+//   u = 1/(4 pi) curl Phi,     grad u from the Hessians of Phi_a,
 //
 // m0_a = sum alpha_a, m1_ai = sum alpha_a d_i, Q_aij the traceless part of sum alpha_a (d_i d_j + h_i h_j / 3)
 // (h = (B - A) / 2 for a segment; the trace multiplies the Laplacian of 1/R and drops out), D_i.. the
@@ -27,12 +27,18 @@ void add_charge(Multipole& m, const double d[3], const double alpha[3], const do
 // Makes the second moments traceless; call once after the last add_charge().
 void remove_trace(Multipole& m);
 
+// The velocity and its gradient at a point, J_ij = du_i/dx_j at [3 i + j].
+struct PointField {
+  double u[3] = {0, 0, 0};
+  double J[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+};
+
 namespace multipole_detail {
 
-// One component a of Phi: its gradient g and, when `stretch`, the Hessian times w (accumulated into hw).
+// One component a of Phi: its gradient g and, with `hessian`, its Hessian H (xx xy xz yy yz zz).
 [[gnu::always_inline]] inline void component(const double m, const double* p, const double* Q, double X, double Y,
                                              double Z, double iR3, double iR5, double iR7, double iR9, double* g,
-                                             bool stretch, const double* w, double* hw) {
+                                             bool hessian, double* H) {
   const double pX = p[0] * X + p[1] * Y + p[2] * Z;
   const double QX0 = Q[0] * X + Q[1] * Y + Q[2] * Z, QX1 = Q[1] * X + Q[3] * Y + Q[4] * Z,
                QX2 = Q[2] * X + Q[4] * Y + Q[5] * Z;
@@ -41,45 +47,51 @@ namespace multipole_detail {
   g[0] = A * X + iR3 * p[0] + 3 * iR5 * QX0;
   g[1] = A * Y + iR3 * p[1] + 3 * iR5 * QX1;
   g[2] = A * Z + iR3 * p[2] + 3 * iR5 * QX2;
-  if (!stretch) return;
-  // Hessian: B X X^T + A I - 3/R^5 (p X^T + X p^T) - 15/R^7 (QX X^T + X QX^T) + 3/R^5 Q.
-  const double B = 3 * m * iR5 + 15 * pX * iR7 + 52.5 * XQX * iR9;
-  const double Xw = X * w[0] + Y * w[1] + Z * w[2], pw = p[0] * w[0] + p[1] * w[1] + p[2] * w[2];
-  const double QXw = QX0 * w[0] + QX1 * w[1] + QX2 * w[2];
-  const double Qw0 = Q[0] * w[0] + Q[1] * w[1] + Q[2] * w[2], Qw1 = Q[1] * w[0] + Q[3] * w[1] + Q[4] * w[2],
-               Qw2 = Q[2] * w[0] + Q[4] * w[1] + Q[5] * w[2];
-  const double cX = B * Xw - 3 * iR5 * pw - 15 * iR7 * QXw, cp = -3 * iR5 * Xw, cQX = -15 * iR7 * Xw, cQ = 3 * iR5;
-  hw[0] += cX * X + A * w[0] + cp * p[0] + cQX * QX0 + cQ * Qw0;
-  hw[1] += cX * Y + A * w[1] + cp * p[1] + cQX * QX1 + cQ * Qw1;
-  hw[2] += cX * Z + A * w[2] + cp * p[2] + cQX * QX2 + cQ * Qw2;
+  if (!hessian) return;
+  // B X X^T + A I - 3/R^5 (p X^T + X p^T) - 15/R^7 (QX X^T + X QX^T) + 3/R^5 Q.
+  const double B = 3 * m * iR5 + 15 * pX * iR7 + 52.5 * XQX * iR9, cp = -3 * iR5, cq = -15 * iR7, cQ = 3 * iR5;
+  const double x[3] = {X, Y, Z}, qx[3] = {QX0, QX1, QX2};
+  constexpr int kI[6] = {0, 0, 0, 1, 1, 2}, kJ[6] = {0, 1, 2, 1, 2, 2};
+#pragma GCC unroll 6
+  for (int e = 0; e < 6; ++e) {
+    const int k = kI[e], l = kJ[e];
+    H[e] = B * x[k] * x[l] + (k == l ? A : 0.0) + cp * (p[k] * x[l] + p[l] * x[k]) + cq * (qx[k] * x[l] + qx[l] * x[k]) +
+           cQ * Q[e];
+  }
+}
+
+// Entry (b, j) of a symmetric 3 x 3 matrix stored xx xy xz yy yz zz.
+constexpr int sym(int b, int j) {
+  const int lo = b < j ? b : j, hi = b < j ? j : b;
+  return lo == 0 ? hi : lo == 1 ? 2 + hi : 5;
 }
 
 }  // namespace multipole_detail
 
-// Adds the velocity at offset (X, Y, Z) from the cell's centre (charges stored divided by 4 pi) and, with
-// kStretch, the stretching (grad u)^T a of a target of strength a.
-template <bool kStretch>
-[[gnu::always_inline]] inline void add_multipole_field(const Multipole& m, double X, double Y, double Z, double ax, double ay,
-                                            double az, double& ux, double& uy, double& uz, double& sx, double& sy,
-                                            double& sz) {
+// The velocity (and, with kGradient, its gradient) at offset (X, Y, Z) from the cell's centre: u = curl Phi /
+// (4 pi), du_i/dx_j = eps_ibk d_b d_j Phi_k / (4 pi); the charges are stored divided by 4 pi.
+template <bool kGradient>
+[[gnu::always_inline]] inline PointField multipole_field(const Multipole& m, double X, double Y, double Z) {
+  using multipole_detail::sym;
   const double R2 = X * X + Y * Y + Z * Z;
   const double iR = 1.0 / std::sqrt(R2), iR2 = iR * iR, iR3 = iR * iR2, iR5 = iR3 * iR2, iR7 = iR5 * iR2,
                iR9 = iR7 * iR2;
-  // w for component a is row a of the cross-product matrix of the target strength: (a x .)_a.
-  const double w[3][3] = {{0, -az, ay}, {az, 0, -ax}, {-ay, ax, 0}};
-  double g[3][3], hw[3] = {0, 0, 0};
+  double g[3][3], H[3][6];
 #pragma GCC unroll 3
   for (int a = 0; a < 3; ++a)
-    multipole_detail::component(m.m0[a], m.m1[a], m.q[a], X, Y, Z, iR3, iR5, iR7, iR9, g[a], kStretch, w[a], hw);
-  // u = curl Phi / (4 pi); the charges are stored divided by 4 pi.
-  ux += g[2][1] - g[1][2];
-  uy += g[0][2] - g[2][0];
-  uz += g[1][0] - g[0][1];
-  if (kStretch) {
-    sx += hw[0];
-    sy += hw[1];
-    sz += hw[2];
-  }
+    multipole_detail::component(m.m0[a], m.m1[a], m.q[a], X, Y, Z, iR3, iR5, iR7, iR9, g[a], kGradient, H[a]);
+  PointField f;
+  f.u[0] = g[2][1] - g[1][2];
+  f.u[1] = g[0][2] - g[2][0];
+  f.u[2] = g[1][0] - g[0][1];
+  if (kGradient)
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+      f.J[j] = H[2][sym(1, j)] - H[1][sym(2, j)];
+      f.J[3 + j] = H[0][sym(2, j)] - H[2][sym(0, j)];
+      f.J[6 + j] = H[1][sym(0, j)] - H[0][sym(1, j)];
+    }
+  return f;
 }
 
 }  // namespace flapsim

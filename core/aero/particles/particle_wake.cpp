@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/aero/particles/matrix_exponential.hpp"
+
 namespace flapsim {
 namespace {
 
@@ -17,8 +19,8 @@ double Box::distance(const Vec3& p) const {
 }
 
 void ParticleWake::add_segment(const Vec3& a, const Vec3& b, double gamma, double spacing, double core) {
-  if (gamma == 0) return;  // e.g. the streamwise sides between rings of equal strength
   const Vec3 l = b - a;
+  if (gamma == 0 || l == Vec3::Zero()) return;  // e.g. between rings of equal strength; a pointed tip
   const int pieces = std::max(1, static_cast<int>(std::lround(l.norm() / spacing)));
   const Vec3 alpha = gamma / pieces * l;
   for (int k = 0; k < pieces; ++k) {
@@ -49,7 +51,7 @@ void ParticleWake::add_velocity(std::span<const Vec3> points, std::span<Vec3> ou
     z[k] = points[k].z();
   }
   const TargetGroups groups = group_targets(x, y, z);
-  const TreeTargets targets{x, y, z, {}, {}, {}, &groups};
+  const TreeTargets targets{x, y, z, &groups};
   InducedField u;
   u.assign(n, false);
   counts_ += add_induced(tree_, targets, {settings_.theta, false}, u);
@@ -61,25 +63,27 @@ double ParticleWake::compute_rates(const SegmentSet& lattice) {
   const int n = field_.size();
   if (n == 0) return 0;
   ensure_tree();
-  const TreeTargets targets{field_.x, field_.y, field_.z, field_.ax, field_.ay, field_.az, &groups_};
-  InducedField r;
-  r.assign(n, true);
+  const TreeTargets targets{field_.x, field_.y, field_.z, &groups_, true};
+  // The lattice's Rankine cores as a particle sees them: at least sqrt(2) sigma, the Rankine core of the
+  // same peak vorticity as the particle's Gaussian one (a particle passing a bound vortex of the wing's
+  // tiny default core would otherwise be stretched without bound).
+  std::vector<double> core(n);
+  for (int p = 0; p < n; ++p) core[p] = std::sqrt(2.0) * field_.sigma[p];
+  TreeTargets seen_by_lattice = targets;
+  seen_by_lattice.core = core;
+  rates_.assign(n, true);
   const SegmentTree segments = build_segment_tree(lattice, kLeafSize);
   for (bool mirror : {false, true}) {
     if (mirror && !settings_.mirror) break;
-    counts_ += add_induced(tree_, targets, {settings_.theta, mirror}, r);
-    counts_ += add_induced(segments, targets, {settings_.theta, mirror}, r);
+    counts_ += add_induced(tree_, targets, {settings_.theta, mirror}, rates_);
+    counts_ += add_induced(segments, seen_by_lattice, {settings_.theta, mirror}, rates_);
   }
-  ux_ = std::move(r.ux);
-  uy_ = std::move(r.uy);
-  uz_ = std::move(r.uz);
-  sx_ = std::move(r.sx);
-  sy_ = std::move(r.sy);
-  sz_ = std::move(r.sz);
   double fastest = 0;
   for (int p = 0; p < n; ++p) {
-    const double speed = std::sqrt(ux_[p] * ux_[p] + uy_[p] * uy_[p] + uz_[p] * uz_[p]);
-    if (!std::isfinite(speed) || !std::isfinite(sx_[p] + sy_[p] + sz_[p])) return NAN;
+    const double speed = std::sqrt(rates_.ux[p] * rates_.ux[p] + rates_.uy[p] * rates_.uy[p] + rates_.uz[p] * rates_.uz[p]);
+    double gradient = 0;
+    for (const auto& g : rates_.grad) gradient += g[p];
+    if (!std::isfinite(speed) || !std::isfinite(gradient)) return NAN;
     fastest = std::max(fastest, speed);
   }
   return fastest;
@@ -87,16 +91,25 @@ double ParticleWake::compute_rates(const SegmentSet& lattice) {
 
 void ParticleWake::advance(const Vec3& v_inf, double dt) {
   const double spreading = 2 * settings_.viscosity * dt;  // d(sigma^2)/dt = 2 nu
-  double* state[6] = {field_.x.data(), field_.y.data(), field_.z.data(),
-                      field_.ax.data(), field_.ay.data(), field_.az.data()};
-  const double* rate[6] = {ux_.data(), uy_.data(), uz_.data(), sx_.data(), sy_.data(), sz_.data()};
-  const double freestream[6] = {v_inf.x(), v_inf.y(), v_inf.z(), 0, 0, 0};
+  double* position[3] = {field_.x.data(), field_.y.data(), field_.z.data()};
+  const double* velocity[3] = {rates_.ux.data(), rates_.uy.data(), rates_.uz.data()};
   for (int p = 0; p < field_.size(); ++p) {
-    for (int c = 0; c < 6; ++c) {
-      const double now = rate[c][p] + freestream[c];
-      state[c][p] += dt * (has_previous_[p] ? 1.5 * now - 0.5 * previous_[c][p] : now);
+    const bool second = has_previous_[p];
+    for (int c = 0; c < 3; ++c) {
+      const double now = velocity[c][p] + v_inf[c];
+      position[c][p] += dt * (second ? 1.5 * now - 0.5 * previous_[c][p] : now);
       previous_[c][p] = now;
     }
+    Mat3 J;
+    for (int e = 0; e < 9; ++e) {
+      const double now = rates_.grad[e][p];
+      J(e / 3, e % 3) = second ? 1.5 * now - 0.5 * previous_[3 + e][p] : now;
+      previous_[3 + e][p] = now;
+    }
+    const Vec3 alpha = matrix_exponential(dt * J.transpose()) * field_.strength(p);
+    field_.ax[p] = alpha.x();
+    field_.ay[p] = alpha.y();
+    field_.az[p] = alpha.z();
     has_previous_[p] = 1;
     field_.sigma[p] = std::sqrt(field_.sigma[p] * field_.sigma[p] + spreading);
   }

@@ -17,8 +17,9 @@ constexpr double kVorticityReach = 8;  // cores: zeta(8 sigma) / zeta(0) = e^-32
 // One group's targets in the lanes (padding lanes repeat the first target) and its sums.
 struct Lanes {
   int n = 0;
-  alignas(64) double x[G], y[G], z[G], ax[G], ay[G], az[G];
-  alignas(64) double ux[G], uy[G], uz[G], sx[G], sy[G], sz[G];
+  alignas(64) double x[G], y[G], z[G], core2[G];
+  alignas(64) double ux[G], uy[G], uz[G];
+  alignas(64) double J[9][G];  // du_i/dx_j at [3 i + j]
 };
 
 // A group's walk of the tree: cells summed by their multipoles, leaves summed source by source.
@@ -49,22 +50,27 @@ void walk(const SourceTree& t, double cx, double cy, double cz, double radius, d
   }
 }
 
-template <bool kStretch>
+template <bool kGradient>
 [[gnu::always_inline]] inline void far_cells(const SourceTree& t, const Lists& l, Lanes& L) {
   for (int c : l.far) {
     const OctreeCell& cell = t.octree.cells[c];
     const Multipole& m = t.moments[c];
 #pragma omp simd
-    for (int i = 0; i < G; ++i)
-      add_multipole_field<kStretch>(m, L.x[i] - cell.cx, L.y[i] - cell.cy, L.z[i] - cell.cz, L.ax[i], L.ay[i],
-                                    L.az[i], L.ux[i], L.uy[i], L.uz[i], L.sx[i], L.sy[i], L.sz[i]);
+    for (int i = 0; i < G; ++i) {
+      const PointField f = multipole_field<kGradient>(m, L.x[i] - cell.cx, L.y[i] - cell.cy, L.z[i] - cell.cz);
+      L.ux[i] += f.u[0];
+      L.uy[i] += f.u[1];
+      L.uz[i] += f.u[2];
+      if (kGradient)
+        for (int e = 0; e < 9; ++e) L.J[e][i] += f.J[e];
+    }
   }
 }
 
-// Particles: u += F alpha x r, stretching += F w - G (w . r) r with w = a x alpha (gaussian_blob.hpp).
-template <bool kStretch>
+// Particles: u += F alpha x r, du_i/dx_j += F (alpha x e_j)_i - G (alpha x r)_i r_j (gaussian_blob.hpp).
+template <bool kGradient>
 [[gnu::always_inline]] inline void blob_group(const BlobTree& t, const Lists& l, Lanes& L) {
-  far_cells<kStretch>(t, l, L);
+  far_cells<kGradient>(t, l, L);
   for (int c : l.near)
     for (int k = t.octree.cells[c].begin; k < t.octree.cells[c].end; ++k) {
       const double px = t.x[k], py = t.y[k], pz = t.z[k], ax = t.ax[k], ay = t.ay[k], az = t.az[k];
@@ -74,33 +80,40 @@ template <bool kStretch>
         const double dx = L.x[i] - px, dy = L.y[i] - py, dz = L.z[i] - pz;
         double F, Gr;
         blob_factors(dx * dx + dy * dy + dz * dz, kc, F, Gr);
-        L.ux[i] += F * (ay * dz - az * dy);
-        L.uy[i] += F * (az * dx - ax * dz);
-        L.uz[i] += F * (ax * dy - ay * dx);
-        if (kStretch) {
-          const double wx = L.ay[i] * az - L.az[i] * ay, wy = L.az[i] * ax - L.ax[i] * az,
-                       wz = L.ax[i] * ay - L.ay[i] * ax;
-          const double wr = Gr * (wx * dx + wy * dy + wz * dz);
-          L.sx[i] += F * wx - wr * dx;
-          L.sy[i] += F * wy - wr * dy;
-          L.sz[i] += F * wz - wr * dz;
+        const double cx = ay * dz - az * dy, cy = az * dx - ax * dz, cz = ax * dy - ay * dx;  // alpha x r
+        L.ux[i] += F * cx;
+        L.uy[i] += F * cy;
+        L.uz[i] += F * cz;
+        if (kGradient) {
+          const double gx = Gr * cx, gy = Gr * cy, gz = Gr * cz, fx = F * ax, fy = F * ay, fz = F * az;
+          L.J[0][i] -= gx * dx;
+          L.J[1][i] -= fz + gx * dy;
+          L.J[2][i] += fy - gx * dz;
+          L.J[3][i] += fz - gy * dx;
+          L.J[4][i] -= gy * dy;
+          L.J[5][i] -= fx + gy * dz;
+          L.J[6][i] -= fy + gz * dx;
+          L.J[7][i] += fx - gz * dy;
+          L.J[8][i] -= gz * dz;
         }
       }
     }
 }
 
 // Segments: biot_savart.hpp's u = g K c, c = r0 x r1, K = (r0 . r1 / n1 - r0 . r2 / n2) / D,
-// D = max(|c|^2, rc^2 |r0|^2); stretching (grad u)^T a = g [K a x r0 + (a . c) grad K].
-template <bool kStretch>
+// D = max(|c|^2, rc^2 |r0|^2), rc the larger of the segment's and the target's core; du_i/dx_j =
+// g [K (r0 x e_j)_i + c_i dK/dx_j].
+template <bool kGradient>
 [[gnu::always_inline]] inline void segment_group(const SegmentTree& t, const Lists& l, Lanes& L) {
-  far_cells<kStretch>(t, l, L);
+  far_cells<kGradient>(t, l, L);
   for (int c : l.near)
     for (int k = t.octree.cells[c].begin; k < t.octree.cells[c].end; ++k) {
       const double x0 = t.x0[k], y0 = t.y0[k], z0 = t.z0[k], x1 = t.x1[k], y1 = t.y1[k], z1 = t.z1[k];
       const double ox = x1 - x0, oy = y1 - y0, oz = z1 - z0, g = t.strength[k];
-      const double core = t.core2[k] * (ox * ox + oy * oy + oz * oz);
+      const double r02 = ox * ox + oy * oy + oz * oz, segment_core2 = t.core2[k];
 #pragma omp simd
       for (int i = 0; i < G; ++i) {
+        const double core = (L.core2[i] > segment_core2 ? L.core2[i] : segment_core2) * r02;
         const double r1x = L.x[i] - x0, r1y = L.y[i] - y0, r1z = L.z[i] - z0;
         const double r2x = L.x[i] - x1, r2y = L.y[i] - y1, r2z = L.z[i] - z1;
         const double cx = oy * r1z - oz * r1y, cy = oz * r1x - ox * r1z, cz = ox * r1y - oy * r1x;
@@ -115,7 +128,7 @@ template <bool kStretch>
         L.ux[i] += g * K * cx;
         L.uy[i] += g * K * cy;
         L.uz[i] += g * K * cz;
-        if (kStretch) {
+        if (kGradient) {
           const double i1 = n2 * D * inv, i2 = n1 * D * inv, iD = n1 * n2 * inv;
           const double e1 = d1 * i1 * i1 * i1, e2 = d2 * i2 * i2 * i2, N = d1 * i1 - d2 * i2;
           // grad D = 2 c x r0 outside the core, 0 inside.
@@ -123,10 +136,16 @@ template <bool kStretch>
           const double kx = (ox * (i1 - i2) - e1 * r1x + e2 * r2x) * iD - f * (cy * oz - cz * oy);
           const double ky = (oy * (i1 - i2) - e1 * r1y + e2 * r2y) * iD - f * (cz * ox - cx * oz);
           const double kz = (oz * (i1 - i2) - e1 * r1z + e2 * r2z) * iD - f * (cx * oy - cy * ox);
-          const double ac = L.ax[i] * cx + L.ay[i] * cy + L.az[i] * cz;
-          L.sx[i] += g * (K * (L.ay[i] * oz - L.az[i] * oy) + ac * kx);
-          L.sy[i] += g * (K * (L.az[i] * ox - L.ax[i] * oz) + ac * ky);
-          L.sz[i] += g * (K * (L.ax[i] * oy - L.ay[i] * ox) + ac * kz);
+          const double gK = g * K, gx = g * cx, gy = g * cy, gz = g * cz;
+          L.J[0][i] += gx * kx;
+          L.J[1][i] += -gK * oz + gx * ky;
+          L.J[2][i] += gK * oy + gx * kz;
+          L.J[3][i] += gK * oz + gy * kx;
+          L.J[4][i] += gy * ky;
+          L.J[5][i] += -gK * ox + gy * kz;
+          L.J[6][i] += -gK * oy + gz * kx;
+          L.J[7][i] += gK * ox + gz * ky;
+          L.J[8][i] += gz * kz;
         }
       }
     }
@@ -150,25 +169,25 @@ template <bool kStretch>
 }
 
 FLAPSIM_TARGET_CLONES void blob_velocity(const BlobTree& t, const Lists& l, Lanes& L) { blob_group<false>(t, l, L); }
-FLAPSIM_TARGET_CLONES void blob_stretching(const BlobTree& t, const Lists& l, Lanes& L) { blob_group<true>(t, l, L); }
+FLAPSIM_TARGET_CLONES void blob_gradient(const BlobTree& t, const Lists& l, Lanes& L) { blob_group<true>(t, l, L); }
 FLAPSIM_TARGET_CLONES void segment_velocity(const SegmentTree& t, const Lists& l, Lanes& L) {
   segment_group<false>(t, l, L);
 }
-FLAPSIM_TARGET_CLONES void segment_stretching(const SegmentTree& t, const Lists& l, Lanes& L) {
+FLAPSIM_TARGET_CLONES void segment_gradient(const SegmentTree& t, const Lists& l, Lanes& L) {
   segment_group<true>(t, l, L);
 }
 FLAPSIM_TARGET_CLONES void blob_vorticity(const BlobTree& t, const Lists& l, Lanes& L) { vorticity_group(t, l, L); }
 
 // Walks and sums every group (threads over groups), `evaluate(lists, lanes)` summing one group; the mirror
-// reflects the targets (and their strengths) before and the sums after.
+// reflects the targets before and the sums after: u_image = M u(M P), grad u_image = M grad u(M P) M.
 template <class Evaluate>
 TreeSumCounts sum_groups(const SourceTree& t, const TreeTargets& tg, double theta, double reach, bool mirror,
                          Evaluate evaluate, InducedField& out) {
   TreeSumCounts total;
   if (t.size() == 0 || tg.x.empty()) return total;
   const TargetGroups& g = *tg.groups;
-  const bool stretch = tg.stretching();
   const double m = mirror ? -1.0 : 1.0;
+  const double flip[9] = {1, m, 1, m, 1, m, 1, m, 1};  // M J M: entries with one y index change sign
   const bool parallel = g.groups() > 1 && static_cast<double>(tg.x.size()) * t.size() > kParallelWork;
 #pragma omp parallel if (parallel)
   {
@@ -184,10 +203,9 @@ TreeSumCounts sum_groups(const SourceTree& t, const TreeTargets& tg, double thet
         L.x[i] = tg.x[p];
         L.y[i] = m * tg.y[p];
         L.z[i] = tg.z[p];
-        L.ax[i] = stretch ? tg.ax[p] : 0.0;
-        L.ay[i] = stretch ? m * tg.ay[p] : 0.0;
-        L.az[i] = stretch ? tg.az[p] : 0.0;
-        L.ux[i] = L.uy[i] = L.uz[i] = L.sx[i] = L.sy[i] = L.sz[i] = 0;
+        L.core2[i] = tg.core.empty() ? 0.0 : tg.core[p] * tg.core[p];
+        L.ux[i] = L.uy[i] = L.uz[i] = 0;
+        for (auto& row : L.J) row[i] = 0;
       }
       walk(t, g.cx[gi], m * g.cy[gi], g.cz[gi], g.radius[gi], theta, reach, lists);
       evaluate(lists, L);
@@ -198,11 +216,8 @@ TreeSumCounts sum_groups(const SourceTree& t, const TreeTargets& tg, double thet
         out.ux[p] += L.ux[i];
         out.uy[p] += m * L.uy[i];
         out.uz[p] += L.uz[i];
-        if (stretch) {
-          out.sx[p] += L.sx[i];
-          out.sy[p] += m * L.sy[i];
-          out.sz[p] += L.sz[i];
-        }
+        if (tg.gradient)
+          for (int e = 0; e < 9; ++e) out.grad[e][p] += flip[e] * L.J[e][i];
       }
     }
 #pragma omp critical
@@ -243,22 +258,20 @@ TargetGroups group_targets(std::span<const double> x, std::span<const double> y,
   return g;
 }
 
-void InducedField::assign(int n, bool stretching) {
+void InducedField::assign(int n, bool gradient) {
   for (auto* v : {&ux, &uy, &uz}) v->assign(n, 0.0);
-  for (auto* v : {&sx, &sy, &sz}) v->assign(stretching ? n : 0, 0.0);
+  for (auto& v : grad) v.assign(gradient ? n : 0, 0.0);
 }
 
 TreeSumCounts add_induced(const BlobTree& t, const TreeTargets& tg, const TreeSumSettings& s, InducedField& out) {
-  const bool stretch = tg.stretching();
   return sum_groups(t, tg, s.theta, kPointVortexRadius, s.mirror, [&](const Lists& l, Lanes& L) {
-    stretch ? blob_stretching(t, l, L) : blob_velocity(t, l, L);
+    tg.gradient ? blob_gradient(t, l, L) : blob_velocity(t, l, L);
   }, out);
 }
 
 TreeSumCounts add_induced(const SegmentTree& t, const TreeTargets& tg, const TreeSumSettings& s, InducedField& out) {
-  const bool stretch = tg.stretching();
   return sum_groups(t, tg, s.theta, 1.0, s.mirror, [&](const Lists& l, Lanes& L) {
-    stretch ? segment_stretching(t, l, L) : segment_velocity(t, l, L);
+    tg.gradient ? segment_gradient(t, l, L) : segment_velocity(t, l, L);
   }, out);
 }
 
@@ -266,7 +279,7 @@ void add_vorticity(const BlobTree& t, const TreeTargets& tg, std::span<double> w
                    std::span<double> wz) {
   InducedField w;
   w.assign(static_cast<int>(tg.x.size()), false);
-  const TreeTargets points{tg.x, tg.y, tg.z, {}, {}, {}, tg.groups};
+  const TreeTargets points{tg.x, tg.y, tg.z, tg.groups};
   sum_groups(t, points, 0.0, kVorticityReach, false, [&](const Lists& l, Lanes& L) { blob_vorticity(t, l, L); }, w);
   for (std::size_t k = 0; k < wx.size(); ++k) {
     wx[k] += w.ux[k];

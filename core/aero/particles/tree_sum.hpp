@@ -1,4 +1,4 @@
-// The tree code: velocities (and the stretching term) induced at many targets by a source tree of vortex
+// The tree code: velocities (and their gradients) induced at many targets by a source tree of vortex
 // particles or lattice segments (source_tree.hpp). Targets are grouped in Morton order, 16 to a group; for
 // each group the tree is walked once: a cell far enough away, radius b < theta (distance - group radius) and
 // every source at least kPointVortexRadius cores (segments: one core) beyond the group, is summed by its
@@ -28,19 +28,21 @@ struct TargetGroups {
 };
 TargetGroups group_targets(std::span<const double> x, std::span<const double> y, std::span<const double> z);
 
-// Points to evaluate at; with strengths (particles) the stretching (grad u)^T alpha is evaluated too.
+// Points to evaluate at, and whether the velocity gradient is wanted there too (particles: stretching).
 struct TreeTargets {
   std::span<const double> x, y, z;
-  std::span<const double> ax, ay, az;  // empty: points without strength
   const TargetGroups* groups = nullptr;
-  bool stretching() const { return !ax.empty(); }
+  bool gradient = false;
+  std::span<const double> core = {};  // empty: none. A target's own core radius, m: a segment's Rankine core
+                                      // seen from it is at least this (a particle feels the lattice's field
+                                      // smoothed over its core)
 };
 
 // Sums at the targets, in the targets' order.
 struct InducedField {
   std::vector<double> ux, uy, uz;  // velocity, m/s
-  std::vector<double> sx, sy, sz;  // stretching (grad u)^T alpha, m^3/s^2 (targets with strengths)
-  void assign(int n, bool stretching);
+  std::vector<double> grad[9];     // with gradient: du_i/dx_j at [3 i + j], 1/s
+  void assign(int n, bool gradient);
 };
 
 struct TreeSumSettings {
