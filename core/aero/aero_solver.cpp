@@ -168,6 +168,8 @@ AeroSolver::AeroSolver(AeroConfig config)
     for (auto* v : {&s.x, &s.y, &s.z, &s.span_bound, &s.stream_bound, &s.span_near, &s.stream_near, &s.span_shed,
                     &s.stream_shed, &s.span_far, &s.stream_far})
       v->assign(padded, 0.0);
+    if (c.core_growth)
+      for (auto* v : {&s.span_core2_far, &s.stream_core2_far}) v->assign(padded, 0.0);
     s.gamma.assign(s.capacity_rows * l.n_span, 0.0);
     max_nodes = std::max(max_nodes, nodes);
     max_cols = std::max(max_cols, l.n_span);
@@ -308,6 +310,13 @@ SheetView AeroSolver::view(int w, int first_row, int rows, const std::vector<dou
           span.data(), stream.data(), core_radius};
 }
 
+double AeroSolver::wake_line_core_radius(double line) const {
+  const AeroConfig& c = config_;
+  if (line <= 0) return c.core_radius;
+  if (!c.core_growth) return c.wake_core_radius;
+  return std::sqrt(c.wake_core_radius * c.wake_core_radius + 4 * c.core_growth_factor * c.viscosity * line * c.dt);
+}
+
 void AeroSolver::update_strengths(int w) {
   Sheet& s = sheets_[w];
   const std::span<const double> g(s.gamma);
@@ -317,6 +326,13 @@ void AeroSolver::update_strengths(int w) {
   sheet_segment_strengths(g.subspan(bound, shed * ns), shed, ns, s.span_shed, s.stream_shed);
   const int far = std::max(s.wake_rows - 1, 0);
   sheet_segment_strengths(g.subspan(bound + shed * ns, far * ns), far, ns, s.span_far, s.stream_far);
+  if (config_.core_growth)  // far view line l is wake line l + 1
+    for (int r = 0; r <= far; ++r)
+      for (int j = 0; j <= ns; ++j) {
+        const int k = r * (ns + 1) + j;
+        s.span_core2_far[k] = std::pow(wake_line_core_radius(r + 1), 2);
+        if (r < far) s.stream_core2_far[k] = std::pow(wake_line_core_radius(r + 1.5), 2);
+      }
   if (particle_wake_ && s.wake_rows > 0) {
     // The lattice's oldest line is also the leading side of the row made particles last (make_particles).
     const int cols1 = ns + 1;
@@ -334,8 +350,12 @@ void AeroSolver::update_strengths(int w) {
 
 void AeroSolver::add_far_wake_view(int w) {
   const Sheet& s = sheets_[w];
-  if (s.wake_rows > 1)
-    views_.push_back(view(w, s.n_chord + 1, s.wake_rows - 1, s.span_far, s.stream_far, config_.wake_core_radius));
+  if (s.wake_rows <= 1) return;
+  views_.push_back(view(w, s.n_chord + 1, s.wake_rows - 1, s.span_far, s.stream_far, config_.wake_core_radius));
+  if (config_.core_growth) {
+    views_.back().span_core2 = s.span_core2_far.data();
+    views_.back().stream_core2 = s.stream_core2_far.data();
+  }
 }
 
 void AeroSolver::add_sheet_views(int w) {
@@ -639,15 +659,15 @@ void AeroSolver::add_vortex_force() {
 
 namespace {
 // The segments of a sheet view (biot_savart.hpp) with a strength and a length (a pointed tip's chord has
-// none), with its core.
+// none), with their cores.
 void append_segments(const SheetView& v, SegmentSet& out) {
   const int cols1 = v.cols + 1;
   auto node = [&](int k) { return Vec3(v.x[k], v.y[k], v.z[k]); };
-  auto add = [&](int a, int b, double strength) {
-    if (strength != 0 && node(a) != node(b)) out.add(node(a), node(b), strength, v.core_radius);
+  auto add = [&](int a, int b, double strength, const double* core2) {
+    if (strength != 0 && node(a) != node(b)) out.add(node(a), node(b), strength, core2 ? std::sqrt(core2[a]) : v.core_radius);
   };
-  for (int k = 0; k + 1 < v.nodes(); ++k) add(k, k + 1, v.span_strength[k]);
-  for (int k = 0; k < v.rows * cols1; ++k) add(k, k + cols1, v.stream_strength[k]);
+  for (int k = 0; k + 1 < v.nodes(); ++k) add(k, k + 1, v.span_strength[k], v.span_core2);
+  for (int k = 0; k < v.rows * cols1; ++k) add(k, k + cols1, v.stream_strength[k], v.stream_core2);
 }
 }  // namespace
 

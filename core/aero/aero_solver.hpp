@@ -110,6 +110,12 @@ class AeroSolver {
   long long factorizations() const { return factorizations_; }
   long long biot_savart_evaluations() const { return biot_savart_.evaluations(); }
 
+  // The Rankine core radius of the wake segments on wake line `line` (0: the shed row, then older) at the
+  // time of the next solve, m: the bound core on the shed row, the wake core behind it, grown with the
+  // line's age t = line * dt as r_c^2 = r_0^2 + 4 a nu t with core_growth (Squire 1965, after Lamb-Oseen).
+  // A streamwise segment between lines l and l + 1 takes the age (l + 1/2) dt.
+  double wake_line_core_radius(double line) const;
+
   // The particle wake's particles (none unless the wake model is particles) and its summary.
   const ParticleField& particles() const;
   ParticleWakeSummary particle_summary() const;
@@ -127,6 +133,7 @@ class AeroSolver {
     // shed row (wake row 0) together, with the bound core; the shed row alone; the older wake rows, with
     // the wake core. Where two views share a line each carries its own rings' part.
     std::vector<double> span_bound, stream_bound, span_near, stream_near, span_shed, stream_shed, span_far, stream_far;
+    std::vector<double> span_core2_far, stream_core2_far;  // core_growth: the far view's cut-offs^2, per segment
   };
 
   void place_wing(int w, const WingShape& shape, double t);

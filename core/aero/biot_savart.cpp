@@ -34,17 +34,20 @@ inline void segment_kernel(double r1x, double r1y, double r1z, double n1, double
 }
 
 // Sum over segments k = 0 .. count-1 running from scratch node k to node k + offset, in blocks of kLanes
-// with one accumulator per lane, then the lanes in order: independent of the vector width.
+// with one accumulator per lane, then the lanes in order: independent of the vector width. The cut-off
+// radius^2 is core2, or core2s[k] with kPerSegment.
+template <bool kPerSegment>
 inline __attribute__((always_inline)) void add_segments(const double* __restrict rx, const double* __restrict ry, const double* __restrict rz,
                   const double* __restrict rn, const double* __restrict strength, int count, int offset,
-                  double core2, double* __restrict u) {
+                  double core2, const double* __restrict core2s, double* __restrict u) {
   double ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
   for (int k0 = 0; k0 < count; k0 += kLanes) {
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
       const int a = k0 + l, b = a + offset;
       double ux, uy, uz;
-      segment_kernel(rx[a], ry[a], rz[a], rn[a], rx[b], ry[b], rz[b], rn[b], core2, strength[a], ux, uy, uz);
+      segment_kernel(rx[a], ry[a], rz[a], rn[a], rx[b], ry[b], rz[b], rn[b], kPerSegment ? core2s[a] : core2,
+                     strength[a], ux, uy, uz);
       ax[l] += ux;
       ay[l] += uy;
       az[l] += uz;
@@ -75,8 +78,13 @@ FLAPSIM_TARGET_CLONES void add_sheet(const SheetView& s, double px, double py, d
     rz[k] = pz - s.z[k];
     rn[k] = std::sqrt(rx[k] * rx[k] + ry[k] * ry[k] + rz[k] * rz[k]);
   }
-  add_segments(rx, ry, rz, rn, s.span_strength, span_count, 1, core2, u);
-  add_segments(rx, ry, rz, rn, s.stream_strength, stream_count, cols1, core2, u);
+  if (s.span_core2) {
+    add_segments<true>(rx, ry, rz, rn, s.span_strength, span_count, 1, 0, s.span_core2, u);
+    add_segments<true>(rx, ry, rz, rn, s.stream_strength, stream_count, cols1, 0, s.stream_core2, u);
+  } else {
+    add_segments<false>(rx, ry, rz, rn, s.span_strength, span_count, 1, core2, nullptr, u);
+    add_segments<false>(rx, ry, rz, rn, s.stream_strength, stream_count, cols1, core2, nullptr, u);
+  }
 }
 
 }  // namespace

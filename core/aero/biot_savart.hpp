@@ -32,6 +32,8 @@ struct SheetView {
   const double* span_strength = nullptr;    // (rows+1) x (cols+1) - 1 + padding, already divided by 4 pi
   const double* stream_strength = nullptr;  // rows x (cols+1) + padding, already divided by 4 pi
   double core_radius = 0;                   // Rankine cut-off of the sheet's segments, m
+  const double* span_core2 = nullptr;       // per segment, like span_strength: its cut-off radius^2, m^2;
+  const double* stream_core2 = nullptr;     // null: core_radius for every segment
 
   int nodes() const { return (rows + 1) * (cols + 1); }
   long long segments() const;  // distinct segments, row-end fillers excluded

@@ -51,13 +51,13 @@ BlobConstants blob_constants(double sigma);
 namespace blob_detail {
 
 // erfcx(x) = exp(x^2) erfc(x) on [kLow, kHigh]: (1 + 2x) erfcx(x) is smooth in t = (x - kMap) / (x + kMap)
-// (the map of Weideman 1994, SIAM J. Numer. Anal. 31, sends [0, inf) to [-1, 1)), so a Chebyshev
-// series in t of kTerms terms reaches 1e-14. Its coefficients are interpolated at load time from
-// std::erfc in long double (gaussian_blob.cpp).
+// (the map of Weideman 1994, SIAM J. Numer. Anal. 31, sends [0, inf) to [-1, 1)), so a polynomial of degree
+// kTerms - 1 in u (t scaled to [-1, 1]) reaches 1e-14: the Chebyshev interpolant, computed at load time from
+// std::erfc in long double and stored as monomial coefficients (all below 1.3: no loss in Horner's rule).
 constexpr double kLow = 0.5, kHigh = 8.0, kMap = 3.0;
 constexpr double kTLow = (kLow - kMap) / (kLow + kMap), kTHigh = (kHigh - kMap) / (kHigh + kMap);
 constexpr int kTerms = 16;
-extern const std::array<double, kTerms> kErfcxChebyshev;
+extern const std::array<double, kTerms> kErfcxPolynomial;
 
 // Below rho^2 / 2 = kSeriesEnd the closed forms cancel: F and G come from their Taylor series in
 // s = rho^2 / 2 instead, F = f0 sum_n f_n s^n, G = g0 sum_n g_n s^n, 12 terms (truncation below 1e-16).
@@ -78,7 +78,7 @@ constexpr Series make_series() {
   }
   return c;
 }
-constexpr Series kSeries = make_series();
+constexpr Series kSeriesCoefficients = make_series();
 
 [[gnu::always_inline]] inline double horner12(const double* c, double s) {
   double p = c[11];
@@ -89,8 +89,9 @@ constexpr Series kSeries = make_series();
 
 }  // namespace blob_detail
 
-// F(r) and G(r) of the blob at squared distance r2 (see the top of the file), without branches: the series
-// below kSeriesEnd and the closed forms above it are both evaluated and one is selected.
+// F(r) and G(r) of the blob at squared distance r2 (see the top of the file), without branches: the closed
+// forms, and with kSeries the series too, selected below kSeriesEnd (kSeries false: r2 h >= kSeriesEnd).
+template <bool kSeries = true>
 [[gnu::always_inline]] inline void blob_factors(double r2, const BlobConstants& k, double& F, double& G) {
   using namespace blob_detail;
   constexpr double kInvSqrtPi = 0.56418958354775629;
@@ -104,24 +105,33 @@ constexpr Series kSeries = make_series();
   const double inv = 1.0 / (r2 * rs * a * b);
   const double inv_ab = r2 * rs * inv;
   const double t = (x - kMap) * inv_ab * b;
-  const double u = (2 * t - (kTHigh + kTLow)) / (kTHigh - kTLow), u2 = 2 * u;
-  double b1 = 0, b2 = 0;  // Clenshaw
+  const double u = (2 * t - (kTHigh + kTLow)) / (kTHigh - kTLow);
+  double p = kErfcxPolynomial[kTerms - 1];
 #pragma GCC unroll 15
-  for (int j = kTerms - 1; j >= 1; --j) {
-    const double bj = u2 * b1 - b2 + kErfcxChebyshev[j];
-    b2 = b1;
-    b1 = bj;
-  }
-  const double erfcx = (u * b1 - b2 + kErfcxChebyshev[0]) * inv_ab * a;
+  for (int j = kTerms - 2; j >= 0; --j) p = p * u + kErfcxPolynomial[j];
+  const double erfcx = p * inv_ab * a;
   // q = erf(x) - 2/sqrt(pi) x e^(-x^2) = 1 - e^(-x^2) (erfcx(x) + 2/sqrt(pi) x), rho = sqrt(2) x.
   const double T = erfcx + 2 * kInvSqrtPi * x;
   const double q = 1 - e * T;
   const double g_numerator = 3 - e * (3 * T + 4 * kInvSqrtPi * x * x * x);
   const double inv_r3 = inv * a * b;
-  const double F_closed = q * inv_r3, G_closed = g_numerator * inv_r3 * (inv_r3 * rs);
-  const double F_series = k.f0 * horner12(kSeries.f, s), G_series = k.g0 * horner12(kSeries.g, s);
-  F = s < kSeriesEnd ? F_series : F_closed;
-  G = s < kSeriesEnd ? G_series : G_closed;
+  F = q * inv_r3;
+  G = g_numerator * inv_r3 * (inv_r3 * rs);
+  if (kSeries) {
+    const double F_series = k.f0 * horner12(kSeriesCoefficients.f, s), G_series = k.g0 * horner12(kSeriesCoefficients.g, s);
+    F = s < kSeriesEnd ? F_series : F;
+    G = s < kSeriesEnd ? G_series : G;
+  }
+}
+
+// Beyond rho^2 / 2 = kPointFrom (rho = 7) the blob is a point vortex to 2e-9 in F and G.
+constexpr double kPointFrom = 24.5;
+
+// F = 1 / r^3 and G = 3 / r^5 of a point vortex.
+[[gnu::always_inline]] inline void point_factors(double r2, double& F, double& G) {
+  const double inv_r = 1.0 / std::sqrt(r2), inv_r3 = inv_r * inv_r * inv_r;
+  F = inv_r3;
+  G = 3 * inv_r3 * inv_r * inv_r;
 }
 
 // zeta(r) of the blob at squared distance r2.

@@ -67,7 +67,44 @@ template <bool kGradient>
   }
 }
 
-// Particles: u += F alpha x r, du_i/dx_j += F (alpha x e_j)_i - G (alpha x r)_i r_j (gaussian_blob.hpp).
+enum class BlobRange { near, core, far };  // series and closed forms; closed forms; point vortex
+
+// Particles: u += F alpha x r, du_i/dx_j += F (alpha x e_j)_i - G (alpha x r)_i r_j (gaussian_blob.hpp),
+// from the blob at (px, py, pz) of strength a and constants kc.
+template <bool kGradient, BlobRange kRange>
+[[gnu::always_inline]] inline void blob_lanes(double px, double py, double pz, double ax, double ay, double az,
+                                              const BlobConstants& kc, Lanes& L) {
+#pragma omp simd
+  for (int i = 0; i < G; ++i) {
+    const double dx = L.x[i] - px, dy = L.y[i] - py, dz = L.z[i] - pz;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    double F, Gr;
+    if (kRange == BlobRange::far)
+      point_factors(r2, F, Gr);
+    else
+      blob_factors<kRange == BlobRange::near>(r2, kc, F, Gr);
+    const double cx = ay * dz - az * dy, cy = az * dx - ax * dz, cz = ax * dy - ay * dx;  // alpha x r
+    L.ux[i] += F * cx;
+    L.uy[i] += F * cy;
+    L.uz[i] += F * cz;
+    if (kGradient) {
+      const double gx = Gr * cx, gy = Gr * cy, gz = Gr * cz, fx = F * ax, fy = F * ay, fz = F * az;
+      L.J[0][i] -= gx * dx;
+      L.J[1][i] -= fz + gx * dy;
+      L.J[2][i] += fy - gx * dz;
+      L.J[3][i] += fz - gy * dx;
+      L.J[4][i] -= gy * dy;
+      L.J[5][i] -= fx + gy * dz;
+      L.J[6][i] -= fy + gz * dx;
+      L.J[7][i] += fx - gz * dy;
+      L.J[8][i] -= gz * dz;
+    }
+  }
+}
+
+// How near the group's nearest target comes to each blob picks the work: the series near its centre only
+// for a blob some target is that close to (itself, a near neighbour), the closed forms serving every other
+// lane with the same bits; the point vortex when every target is beyond rho = 7.
 template <bool kGradient>
 [[gnu::always_inline]] inline void blob_group(const BlobTree& t, const Lists& l, Lanes& L) {
   far_cells<kGradient>(t, l, L);
@@ -75,28 +112,18 @@ template <bool kGradient>
     for (int k = t.octree.cells[c].begin; k < t.octree.cells[c].end; ++k) {
       const double px = t.x[k], py = t.y[k], pz = t.z[k], ax = t.ax[k], ay = t.ay[k], az = t.az[k];
       const BlobConstants kc = t.k[k];
-#pragma omp simd
+      double nearest = HUGE_VAL;
+#pragma omp simd reduction(min : nearest)
       for (int i = 0; i < G; ++i) {
-        const double dx = L.x[i] - px, dy = L.y[i] - py, dz = L.z[i] - pz;
-        double F, Gr;
-        blob_factors(dx * dx + dy * dy + dz * dz, kc, F, Gr);
-        const double cx = ay * dz - az * dy, cy = az * dx - ax * dz, cz = ax * dy - ay * dx;  // alpha x r
-        L.ux[i] += F * cx;
-        L.uy[i] += F * cy;
-        L.uz[i] += F * cz;
-        if (kGradient) {
-          const double gx = Gr * cx, gy = Gr * cy, gz = Gr * cz, fx = F * ax, fy = F * ay, fz = F * az;
-          L.J[0][i] -= gx * dx;
-          L.J[1][i] -= fz + gx * dy;
-          L.J[2][i] += fy - gx * dz;
-          L.J[3][i] += fz - gy * dx;
-          L.J[4][i] -= gy * dy;
-          L.J[5][i] -= fx + gy * dz;
-          L.J[6][i] -= fy + gz * dx;
-          L.J[7][i] += fx - gz * dy;
-          L.J[8][i] -= gz * dz;
-        }
+        const double dx = L.x[i] - px, dy = L.y[i] - py, dz = L.z[i] - pz, s = (dx * dx + dy * dy + dz * dz) * kc.h;
+        nearest = s < nearest ? s : nearest;
       }
+      if (nearest < blob_detail::kSeriesEnd)
+        blob_lanes<kGradient, BlobRange::near>(px, py, pz, ax, ay, az, kc, L);
+      else if (nearest < kPointFrom)
+        blob_lanes<kGradient, BlobRange::core>(px, py, pz, ax, ay, az, kc, L);
+      else
+        blob_lanes<kGradient, BlobRange::far>(px, py, pz, ax, ay, az, kc, L);
     }
 }
 
