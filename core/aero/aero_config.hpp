@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/enum_names.hpp"
 #include "core/common/types.hpp"
 #include "core/geometry/lattice.hpp"
 #include "core/kinematics/motion.hpp"
@@ -19,9 +20,13 @@ enum class WakeModel {
   free,        // wake nodes move with the local velocity: freestream + bound and wake vorticity (roll-up)
   particles,   // the newest lattice_rows wake rows a free lattice, older rows vortex particles (docs/aero.md)
 };
-const char* wake_model_name(WakeModel model);  // "none", "prescribed", "free", "particles": the case file's words
+inline constexpr EnumNames<WakeModel, 4> kWakeModelNames{{{"none", WakeModel::none},
+                                                          {"prescribed", WakeModel::prescribed},
+                                                          {"free", WakeModel::free},
+                                                          {"particles", WakeModel::particles}}};
+inline const char* wake_model_name(WakeModel model) { return name_of(kWakeModelNames, model); }
 
-// Air velocity far from the wings in {i} (CONVENTIONS.md): U (cos a cos b, -sin b, sin a cos b).
+// Air velocity far from the wings in {i} (docs/conventions.md): U (cos a cos b, -sin b, sin a cos b).
 struct Freestream {
   double speed = 0;  // U, m/s
   double alpha = 0;  // angle of attack, rad
