@@ -10,6 +10,11 @@ namespace {
 
 constexpr int kLeafSize = 16;
 constexpr int kDirectBelow = 64;  // particles: fewer are summed directly (one leaf), bench_particle_tree
+// The opening angle at points off the particle field (control points, lattice nodes) over the particles'
+// own: the loads feel the tree's error directly (at theta 0.5, 6e-4 of the induced velocity gave 3e-4 of
+// the lift amplitude in ValidationWake.ParticlesAndPrescribedAgreeForSmallAmplitudes, more than the 1e-4
+// the free wake keeps); the quadrupole's error falls as theta^3, and these targets are few.
+constexpr double kPointThetaFactor = 0.25;
 
 }  // namespace
 
@@ -54,8 +59,9 @@ void ParticleWake::add_velocity(std::span<const Vec3> points, std::span<Vec3> ou
   const TreeTargets targets{x, y, z, &groups};
   InducedField u;
   u.assign(n, false);
-  counts_ += add_induced(tree_, targets, {settings_.theta, false}, u);
-  if (settings_.mirror) counts_ += add_induced(tree_, targets, {settings_.theta, true}, u);
+  const double theta = kPointThetaFactor * settings_.theta;
+  counts_ += add_induced(tree_, targets, {theta, false}, u);
+  if (settings_.mirror) counts_ += add_induced(tree_, targets, {theta, true}, u);
   for (int k = 0; k < n; ++k) out[k] += Vec3(u.ux[k], u.uy[k], u.uz[k]);
 }
 
