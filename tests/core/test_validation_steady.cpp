@@ -25,10 +25,10 @@ struct Steady {
   double CL = 0, CL_alpha = 0, CDi_trefftz = 0, aspect_ratio = 0;
 };
 
-Steady steady_wing(const Planform& planform, LatticeSpec spec) {
+Steady steady_wing(const Planform& planform, LatticeSpec spec, WakeModel wake = WakeModel::prescribed) {
   const double half_span = planform.span();
   AeroConfig c = symmetric_wing(planform, spec, std::make_shared<FixedMotion>(), kAlpha, std::max(2.0, half_span),
-                                40, WakeModel::prescribed);
+                                40, wake);
   AeroSolver s(c);
   for (int k = 0; k < 39; ++k) {
     s.solve();
@@ -132,4 +132,24 @@ TEST(ValidationSteady, CoreRadiusDoesNotTouchTheSteadySolution) {
   run(a);
   run(b);
   EXPECT_NEAR(a.history().back().totals.CL, b.history().back().totals.CL, 1e-12);
+}
+
+TEST(ValidationSteady, LiftSlopeWithTheParticleWake) {
+  // The particle wake at its defaults (4 lattice rows, then particles, removed one span from the wing) keeps
+  // the lift slopes' tolerances of the tests above: rectangular AR 4 and 8 against Helmbold (7 %), the
+  // elliptic AR 8 against lifting line (6 %) and Helmbold (3 %); and it stays within 0.6 % of the
+  // prescribed wake's slope (measured 0.2-0.45 %: the particles roll up, and the wake beyond one span is gone).
+  for (double ar : {4.0, 8.0}) {
+    const LatticeSpec spec{4, ar > 4 ? 16 : 8, Spacing::Uniform, Spacing::Cosine};
+    const Steady p = steady_wing(Planform::rectangle(ar / 2, 1.0), spec, WakeModel::particles);
+    EXPECT_NEAR(p.CL_alpha / helmbold(ar), 1.0, 0.07) << "AR " << ar;
+    EXPECT_NEAR(p.CL_alpha / steady_wing(Planform::rectangle(ar / 2, 1.0), spec).CL_alpha, 1.0, 0.006) << "AR " << ar;
+  }
+  const double ar = 8;
+  const Planform ellipse = Planform::ellipse(ar * M_PI / 8, 1.0, 256);
+  const LatticeSpec spec{4, 40, Spacing::Uniform, Spacing::Cosine};
+  const Steady e = steady_wing(ellipse, spec, WakeModel::particles);
+  EXPECT_NEAR(e.CL_alpha / (2 * M_PI * ar / (ar + 2)), 1.0, 0.06);
+  EXPECT_NEAR(e.CL_alpha / helmbold(ar), 1.0, 0.03);
+  EXPECT_NEAR(e.CL_alpha / steady_wing(ellipse, spec).CL_alpha, 1.0, 0.006);
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <vector>
 
 #include "core/aero/classical_theory.hpp"
@@ -14,10 +15,16 @@ using namespace flapsim::test;
 
 namespace {
 
-// CL(t) of a rectangular wing (chord 1, U = 1) started impulsively at 5 deg, prescribed wake.
-std::vector<double> impulsive_start(double aspect_ratio, int n_chord, int n_span, double dt, int steps) {
-  AeroSolver s(symmetric_wing(Planform::rectangle(aspect_ratio / 2, 1.0), {n_chord, n_span, Spacing::Uniform, Spacing::Cosine},
-                              std::make_shared<FixedMotion>(), 5 * kDeg, dt, steps, WakeModel::prescribed));
+// The configuration as built, or changed by a test (the particle wake's settings).
+using Adjust = std::function<void(AeroConfig&)>;
+
+// CL(t) of a rectangular wing (chord 1, U = 1) started impulsively at 5 deg, prescribed wake (or as adjusted).
+std::vector<double> impulsive_start(double aspect_ratio, int n_chord, int n_span, double dt, int steps,
+                                    const Adjust& adjust = {}) {
+  AeroConfig c = symmetric_wing(Planform::rectangle(aspect_ratio / 2, 1.0), {n_chord, n_span, Spacing::Uniform, Spacing::Cosine},
+                                std::make_shared<FixedMotion>(), 5 * kDeg, dt, steps, WakeModel::prescribed);
+  if (adjust) adjust(c);
+  AeroSolver s(c);
   std::vector<double> cl;
   while (s.step() < steps) {
     cl.push_back(s.solve().totals.CL);
@@ -163,4 +170,23 @@ TEST(ValidationUnsteady, ClassicalFunctionsMatchTheirTables) {
   EXPECT_NEAR(theodorsen(200.0).real(), 0.5, 1e-3);
   EXPECT_NEAR(wagner_jones(0.0), 0.5, 1e-15);
   EXPECT_NEAR(wagner_jones(1e3), 1.0, 1e-15);
+}
+
+TEST(ValidationUnsteady, WagnerWithTheParticleWake) {
+  // As ImpulsiveStartFollowsWagnerIn2D (same tolerance, 0.015 of Jones' Wagner function from 4 to 20
+  // chords travelled) with the wake older than 3 chords (24 rows) particles. The wing spans 1000 chords:
+  // particles at the default spacing (the panel) would number 10^5 per row, so the spanwise lines become
+  // beads 8 chords apart with cores of one chord, which stand for their lines' far field only roughly; the
+  // lift they add after 3 chords is a small part of Wagner's, which is what this checks.
+  const double dt = 0.125;
+  const auto cl = impulsive_start(1000, 4, 20, dt, 81, [](AeroConfig& c) {
+    c.wake = WakeModel::particles;
+    c.lattice_rows = 24;
+    c.particle_spacing = 8;
+    c.particle_core = 1;
+  });
+  for (int k = 32; k <= 80; k += 8) {
+    const double s = 2 * k * dt;
+    EXPECT_NEAR(cl[k] / (2 * M_PI * 5 * kDeg), wagner_jones(s), 0.015) << "s = " << s;
+  }
 }

@@ -15,11 +15,15 @@ using namespace flapsim::test;
 
 namespace {
 
-// CL history of an AR 4 rectangular wing heaving at k = 0.5 with amplitude h0 (chords), 48 steps.
-std::vector<double> heaving_cl(double h0, WakeModel wake) {
+// CL history of an AR 4 rectangular wing heaving at k = 0.5 with amplitude h0 (chords), 48 steps; the
+// particle wake with `lattice_rows` rows and no removal.
+std::vector<double> heaving_cl(double h0, WakeModel wake, int lattice_rows = AeroConfig{}.lattice_rows) {
   const double k = 0.5, period = M_PI / k;
-  AeroSolver s(symmetric_wing(Planform::rectangle(2.0, 1.0), {4, 8}, heave_motion(h0, 1 / period, 0.0), 0.0,
-                              period / 24, 48, wake));
+  AeroConfig c = symmetric_wing(Planform::rectangle(2.0, 1.0), {4, 8}, heave_motion(h0, 1 / period, 0.0), 0.0,
+                                period / 24, 48, wake);
+  c.lattice_rows = lattice_rows;
+  c.particle_removal_distance = INFINITY;
+  AeroSolver s(c);
   std::vector<double> cl;
   while (s.step() < 48) {
     cl.push_back(s.solve().totals.CL);
@@ -52,6 +56,24 @@ TEST(ValidationWake, FreeAndPrescribedAgreeForSmallAmplitudes) {
   const double large = max_difference(large_free, large_fixed) / amplitude(large_fixed);
   EXPECT_LT(small, 1e-4);
   EXPECT_GT(small, 0.0);  // the free wake did move
+  EXPECT_GT(large, 3 * small);
+}
+
+TEST(ValidationWake, ParticlesAndPrescribedAgreeForSmallAmplitudes) {
+  // As FreeAndPrescribedAgreeForSmallAmplitudes with the particle wake, none removed (removal one span
+  // away, the default, changes this lift by 1.2 % of its amplitude: docs/aero.md). Default lattice rows
+  // (particles from one chord behind the trailing edge): within the free wake's 1e-4 at h0 = c / 100
+  // (measured 4e-5, the particles' cores a chord from the wing, linear in h0). 16 lattice rows (particles
+  // from 4 chords): within 1e-5 (measured 7e-6), and second order as the free wake's difference, growing
+  // 3x or more when the amplitude quadruples.
+  auto difference = [](double h0, int lattice_rows) {
+    const auto particles = heaving_cl(h0, WakeModel::particles, lattice_rows), fixed = heaving_cl(h0, WakeModel::prescribed);
+    return max_difference(particles, fixed) / amplitude(fixed);
+  };
+  EXPECT_LT(difference(0.01, AeroConfig{}.lattice_rows), 1e-4);
+  const double small = difference(0.01, 16), large = difference(0.04, 16);
+  EXPECT_LT(small, 1e-5);
+  EXPECT_GT(small, 0.0);
   EXPECT_GT(large, 3 * small);
 }
 
