@@ -112,7 +112,7 @@ BENCHMARK(BM_PeerCaseParticles)
     ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Iterations(1);
-// The removal distance's effect on the loads and the cost, 3 beats (0: the default, 97 mm).
+// The removal distance's effect on the loads and the cost, 3 beats (0: the default, 104 mm).
 BENCHMARK(BM_PeerCaseParticles)
     ->Args({3, 50})
     ->Args({3, 150})

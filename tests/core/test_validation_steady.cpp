@@ -138,7 +138,7 @@ TEST(ValidationSteady, LiftSlopeWithTheParticleWake) {
   // The particle wake at its defaults (4 lattice rows, then particles, removed one span from the wing) keeps
   // the lift slopes' tolerances of the tests above: rectangular AR 4 and 8 against Helmbold (7 %), the
   // elliptic AR 8 against lifting line (6 %) and Helmbold (3 %); and it stays within 0.6 % of the
-  // prescribed wake's slope (measured 0.2-0.45 %: the particles roll up, and the wake beyond one span is gone).
+  // prescribed wake's slope (measured 0.24-0.38 %: the particles roll up, and the wake beyond one span is gone).
   for (double ar : {4.0, 8.0}) {
     const LatticeSpec spec{4, ar > 4 ? 16 : 8, Spacing::Uniform, Spacing::Cosine};
     const Steady p = steady_wing(Planform::rectangle(ar / 2, 1.0), spec, WakeModel::particles);
