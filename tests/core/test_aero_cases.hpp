@@ -2,7 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <memory>
+#include <string>
 
 #include "core/aero/aero_solver.hpp"
 
@@ -37,6 +40,22 @@ inline void run(AeroSolver& solver) {
 inline std::shared_ptr<const Motion> flap_about_root(double amplitude, double frequency) {
   return std::make_shared<RootAngleMotion>(
       RootAngleMotion::Angles{constant_signal(0.0), constant_signal(0.0), sine_signal(amplitude, frequency, 0.0)});
+}
+
+// The peer case's shape at unit chord and speed: AR 2 x 2.63, 30 deg flap, reduced frequency ~0.3.
+inline AeroConfig flapping_plate(int steps, WakeModel wake) {
+  return symmetric_wing(Planform::rectangle(2.63, 1.0), {4, 8}, flap_about_root(30 * kDeg, 0.1), 0.0, 0.5, steps,
+                        wake);
+}
+
+// The message of what f throws; empty if it throws nothing.
+inline std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace flapsim::test

@@ -16,27 +16,12 @@ using namespace flapsim::test;
 
 namespace {
 
-AeroConfig flapping_plate(int steps, WakeModel wake = WakeModel::free) {
-  // The peer case's shape at unit chord and speed: AR 2 x 2.63, 30 deg flap, reduced frequency ~0.3.
-  return symmetric_wing(Planform::rectangle(2.63, 1.0), {4, 8}, flap_about_root(30 * kDeg, 0.1), 0.0, 0.5, steps,
-                        wake);
-}
-
 // The mirror (y -> -y) of a lattice, kept in the same node order (its normals point down).
 Lattice mirrored(const Lattice& l) {
   Lattice m = l;
   for (Vec3& c : m.corners) c.y() = -c.y();
   update_lattice_geometry(m);
   return m;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -52,13 +37,13 @@ TEST(AeroSolver, RigidHeaveAndPitchReuseTheFactorization) {
 
 TEST(AeroSolver, FlappingPairRebuildsEveryStep) {
   // The wing and its image change their relative geometry as they flap about the root.
-  AeroSolver s(flapping_plate(6));
+  AeroSolver s(flapping_plate(6, WakeModel::free));
   run(s);
   EXPECT_EQ(s.factorizations(), 6);
 }
 
 TEST(AeroSolver, SolveIsRepeatableAndChangesNoState) {
-  AeroSolver s(flapping_plate(10));
+  AeroSolver s(flapping_plate(10, WakeModel::free));
   for (int k = 0; k < 4; ++k) {
     s.solve();
     s.commit();
@@ -81,7 +66,7 @@ TEST(AeroSolver, ImageEqualsAnExplicitMirrorWing) {
   // other way. Same flow, so the same circulation (the mirror's rings run the other way: opposite sign)
   // and the same wake.
   const int steps = 8;
-  AeroConfig sym = flapping_plate(steps);
+  AeroConfig sym = flapping_plate(steps, WakeModel::free);
   sym.root_joined = false;  // the explicit pair sees its root edges as free edges too
   AeroConfig pair = sym;
   pair.symmetric = false;
@@ -108,7 +93,7 @@ TEST(AeroSolver, ImageEqualsAnExplicitMirrorWing) {
 }
 
 TEST(AeroSolver, SnapshotHoldsWingsImagesAndWake) {
-  AeroSolver s(flapping_plate(5));
+  AeroSolver s(flapping_plate(5, WakeModel::free));
   AeroSnapshot snap;
   std::vector<double> trailing_edge;  // TE-row circulation of each step, newest last
   for (int k = 0; k < 5; ++k) {
@@ -138,7 +123,7 @@ TEST(AeroSolver, ResultsDoNotDependOnTheThreadCount) {
   std::vector<TotalLoads> totals;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    AeroSolver s(flapping_plate(12));
+    AeroSolver s(flapping_plate(12, WakeModel::free));
     run(s);
     totals.push_back(s.history().back().totals);
   }
@@ -180,7 +165,7 @@ TEST(AeroSolver, WindAxesAreRightHanded) {
 
 TEST(AeroSolver, ReportsNumericalTroubleWhereItHappens) {
   {  // A non-finite corner: the circulation is NaN at step 2.
-    AeroSolver s(flapping_plate(5));
+    AeroSolver s(flapping_plate(5, WakeModel::free));
     for (int k = 0; k < 2; ++k) {
       s.solve();
       s.commit();
@@ -193,7 +178,7 @@ TEST(AeroSolver, ReportsNumericalTroubleWhereItHappens) {
     // The failed solve is not committed, and spoils nothing: the next good solve is the same as on a
     // solver that never saw the bad shape.
     EXPECT_THROW(s.commit(), std::logic_error);
-    AeroSolver fresh(flapping_plate(5));
+    AeroSolver fresh(flapping_plate(5, WakeModel::free));
     for (int k = 0; k < 2; ++k) {
       fresh.solve();
       fresh.commit();
@@ -201,13 +186,13 @@ TEST(AeroSolver, ReportsNumericalTroubleWhereItHappens) {
     EXPECT_EQ(s.solve().wings[0].circulation, fresh.solve().wings[0].circulation);
   }
   {  // Two identical wings in the same place: a singular influence matrix.
-    AeroConfig c = flapping_plate(3);
+    AeroConfig c = flapping_plate(3, WakeModel::free);
     c.wings.push_back(c.wings[0]);
     AeroSolver s(c);
     EXPECT_THROW(s.solve(), NumericalError);
   }
   {  // A wake blow-up (the threshold set absurdly low): thrown at commit, the state left as it was.
-    AeroConfig c = flapping_plate(5);
+    AeroConfig c = flapping_plate(5, WakeModel::free);
     c.blowup_speed_ratio = 1e-6;
     AeroSolver s(c);
     s.solve();
@@ -220,7 +205,7 @@ TEST(AeroSolver, ReportsNumericalTroubleWhereItHappens) {
 }
 
 TEST(AeroSolver, ZeroCoreRadiusMeansTheDefault) {
-  AeroConfig c = flapping_plate(3);
+  AeroConfig c = flapping_plate(3, WakeModel::free);
   const double expected = default_core_radius(c.wings[0].lattice);
   c.core_radius = 0;
   EXPECT_EQ(AeroSolver(c).config().core_radius, expected);
@@ -251,7 +236,7 @@ TEST(AeroSolver, WakeCoreFollowsTheMedianPanel) {
 
 TEST(AeroSolver, RejectsBadConfigurationsNamingTheKey) {
   const auto bad = [](auto change) {
-    AeroConfig c = flapping_plate(3);
+    AeroConfig c = flapping_plate(3, WakeModel::free);
     change(c);
     return message_of([&] { AeroSolver s(c); });
   };

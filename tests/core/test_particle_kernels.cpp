@@ -116,7 +116,8 @@ TEST(GaussianBlob, ExpNegMatchesTheLibrary) {
 }
 
 TEST(TreeSum, DirectBlobSumMatchesBiotSavart) {
-  // One leaf (the direct sum) against the plain sum with std::erf: within 1e-12 of the largest speed.
+  // One leaf (the direct sum) against the plain sum with std::erf: within 1e-10 of the largest speed (a
+  // group whose targets are all beyond 7 cores of a blob takes its point-vortex form, 1 - q(7) = 1.3e-10).
   const ParticleField f = random_blobs(200, 1, 1.0, 0.15);
   const BlobTree direct = build_blob_tree(f, f.size());
   std::vector<Vec3> p;
@@ -130,7 +131,7 @@ TEST(TreeSum, DirectBlobSumMatchesBiotSavart) {
     scale = std::max(scale, ref.back().norm());
   }
   for (std::size_t k = 0; k < p.size(); ++k)
-    EXPECT_LT((at(u.ux, u.uy, u.uz, k) - ref[k]).norm(), 1e-12 * scale) << k;
+    EXPECT_LT((at(u.ux, u.uy, u.uz, k) - ref[k]).norm(), 1e-10 * scale) << k;
 }
 
 TEST(TreeSum, GradientMatchesFiniteDifferences) {

@@ -18,24 +18,9 @@ using namespace flapsim::test;
 
 namespace {
 
-AeroConfig flapping_plate(int steps, WakeModel wake = WakeModel::particles) {
-  // The peer case's shape at unit chord and speed: AR 2 x 2.63, 30 deg flap, reduced frequency ~0.3.
-  return symmetric_wing(Planform::rectangle(2.63, 1.0), {4, 8}, flap_about_root(30 * kDeg, 0.1), 0.0, 0.5, steps,
-                        wake);
-}
-
 AeroConfig steady_wing(int steps, WakeModel wake) {
   return symmetric_wing(Planform::rectangle(2.0, 1.0), {4, 8}, std::make_shared<FixedMotion>(), 5 * kDeg, 0.25, steps,
                         wake);
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -64,7 +49,7 @@ TEST(ParticleWake, ContinuesTheLatticeWake) {
 
 TEST(ParticleWake, LatticeRowsCoveringTheRunAreTheFreeWake) {
   // No row ever old enough to become particles: the free lattice wake, bit for bit.
-  AeroConfig c = flapping_plate(12);
+  AeroConfig c = flapping_plate(12, WakeModel::particles);
   c.lattice_rows = 12;
   AeroSolver particles(c), free(flapping_plate(12, WakeModel::free));
   run(particles);
@@ -79,7 +64,7 @@ TEST(ParticleWake, SameBitsForAnyThreadCount) {
   std::vector<std::vector<double>> lift, x, alpha;
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
-    AeroSolver s(flapping_plate(24));
+    AeroSolver s(flapping_plate(24, WakeModel::particles));
     run(s);
     std::vector<double> l;
     for (const StepRecord& r : s.history()) l.push_back(r.totals.lift);
@@ -157,7 +142,7 @@ TEST(ParticleWake, ChecksItsSettings) {
            {"particle_core", [](AeroConfig& c) { c.particle_core = -1; }},
            {"particle_removal_distance", [](AeroConfig& c) { c.particle_removal_distance = -1; }},
            {"core_growth_factor", [](AeroConfig& c) { c.core_growth_factor = 0; }}}) {
-    AeroConfig c = flapping_plate(3);
+    AeroConfig c = flapping_plate(3, WakeModel::particles);
     change(c);
     const std::string m = message_of([&] { AeroSolver s(c); });
     EXPECT_NE(m.find("[aero] " + key), std::string::npos) << m;
