@@ -15,6 +15,12 @@ namespace flapsim {
 namespace {
 
 const Mat3 kMirror = mirror_y();
+constexpr double kInv4Pi = 0.25 / M_PI;
+// A new particle's core over its spacing. Overlapping cores make a smooth sheet; 1.5 also keeps the cores'
+// turnover slow against the step: a particle of strength Gamma h turns its neighbours at about
+// Gamma h / ((2 pi)^(3/2) sigma^3) per second, 0.2 / dt for the moth and the peer case, where cores of one
+// spacing (0.6 / dt) let the wake blow up within five wing beats (docs/aero.md).
+constexpr double kParticleOverlap = 1.5;
 
 std::string wing_label(const AeroWing& w, int index) {
   return "wing " + std::to_string(index + 1) + (w.name.empty() ? "" : " '" + w.name + "'");
@@ -54,10 +60,19 @@ double default_core_radius(const Lattice& l) {
   return 0.25 * *std::min_element(m.begin(), m.end());
 }
 
-double default_wake_core_radius(const Lattice& l) {
+double default_particle_spacing(const Lattice& l) {
   std::vector<double> m = shorter_midlines(l);
   std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
-  return 0.25 * m[m.size() / 2];
+  return m[m.size() / 2];
+}
+
+double default_wake_core_radius(const Lattice& l) { return 0.25 * default_particle_spacing(l); }
+
+double default_particle_removal_distance(const std::vector<AeroWing>& wings) {
+  double reach = 0;
+  for (const AeroWing& w : wings)
+    for (const Vec3& c : w.lattice.corners) reach = std::max(reach, c.norm());
+  return 2 * reach;
 }
 
 namespace {
@@ -81,6 +96,7 @@ AeroConfig with_defaults(AeroConfig c) {
     for (const AeroWing& w : c.wings) c.wake_core_radius = std::min(c.wake_core_radius, default_wake_core_radius(w.lattice));
     c.wake_core_radius = std::max(c.wake_core_radius, c.core_radius);
   }
+  if (c.particle_removal_distance == 0) c.particle_removal_distance = default_particle_removal_distance(c.wings);
   return c;
 }
 }  // namespace
@@ -97,6 +113,18 @@ AeroSolver::AeroSolver(AeroConfig config)
     throw InputError("[aero] wake_core_radius", 0, "expected a positive vortex core radius (0: the default)");
   if (!(c.shed_fraction > 0 && c.shed_fraction <= 1))
     throw InputError("[aero] shed_fraction", 0, "expected a fraction in (0, 1]");
+  if (c.lattice_rows < 1) throw InputError("[aero] lattice_rows", 0, "expected at least 1 lattice row");
+  if (!(c.viscosity >= 0 && std::isfinite(c.viscosity)))
+    throw InputError("[aero] viscosity", 0, "expected a kinematic viscosity >= 0 (m^2/s)");
+  if (!(c.tree_theta > 0 && c.tree_theta <= 1))
+    throw InputError("[aero] tree_theta", 0, "expected an opening angle in (0, 1]");
+  for (const auto& [value, key] : {std::pair{c.particle_spacing, "particle_spacing"}, std::pair{c.particle_core, "particle_core"}})
+    if (!(value >= 0 && std::isfinite(value)))
+      throw InputError(std::string("[aero] ") + key, 0, "expected a length >= 0 (0: the default)");
+  if (!(c.particle_removal_distance > 0))
+    throw InputError("[aero] particle_removal_distance", 0, "expected a positive distance (0: the default; infinity: keep all)");
+  if (!(c.core_growth_factor > 0 && std::isfinite(c.core_growth_factor)))
+    throw InputError("[aero] core_growth_factor", 0, "expected a positive factor");
   v_inf_ = c.freestream.velocity();
   u_ref_ = c.reference_speed > 0 ? c.reference_speed : v_inf_.norm();
   if (!(u_ref_ > 0))
@@ -120,11 +148,15 @@ AeroSolver::AeroSolver(AeroConfig config)
     Sheet& s = sheets_[w];
     s.n_chord = l.n_chord;
     s.n_span = l.n_span;
-    s.capacity_rows = l.n_chord + (c.wake == WakeModel::none ? 0 : c.steps);
+    s.capacity_rows = l.n_chord + (c.wake == WakeModel::none        ? 0
+                                   : c.wake == WakeModel::particles ? std::min(c.lattice_rows + 1, c.steps)
+                                                                    : c.steps);
     const int nodes = (s.capacity_rows + 1) * (l.n_span + 1), padded = nodes + kernel_padding(l.n_span);
     for (auto* v : {&s.x, &s.y, &s.z, &s.span_bound, &s.stream_bound, &s.span_near, &s.stream_near, &s.span_shed,
                     &s.stream_shed, &s.span_far, &s.stream_far})
       v->assign(padded, 0.0);
+    if (c.core_growth)
+      for (auto* v : {&s.span_core2_far, &s.stream_core2_far}) v->assign(padded, 0.0);
     s.gamma.assign(s.capacity_rows * l.n_span, 0.0);
     max_nodes = std::max(max_nodes, nodes);
     max_cols = std::max(max_cols, l.n_span);
@@ -158,6 +190,14 @@ AeroSolver::AeroSolver(AeroConfig config)
   history_.reserve(c.steps);
   biot_savart_.reserve(max_nodes, max_cols);
   segment_scratch_.assign(omp_get_max_threads(), std::vector<double>(max_bound_segments));
+  if (c.wake == WakeModel::particles) {
+    particle_wake_ = std::make_unique<ParticleWake>(ParticleWakeSettings{c.tree_theta, c.viscosity, c.symmetric});
+    for (int w = 0; w < n_wings; ++w) {
+      last_converted_.emplace_back(c.wings[w].lattice.n_span, 0.0);
+      particle_spacing_.push_back(c.particle_spacing > 0 ? c.particle_spacing : default_particle_spacing(c.wings[w].lattice));
+      particle_core_.push_back(c.particle_core > 0 ? c.particle_core : kParticleOverlap * particle_spacing_.back());
+    }
+  }
 }
 
 double AeroSolver::time() const { return config_.start_time + step_ * config_.dt; }
@@ -257,6 +297,13 @@ SheetView AeroSolver::view(int w, int first_row, int rows, const std::vector<dou
           span.data(), stream.data(), core_radius};
 }
 
+double AeroSolver::wake_line_core_radius(double line) const {
+  const AeroConfig& c = config_;
+  if (line <= 0) return c.core_radius;
+  if (!c.core_growth) return c.wake_core_radius;
+  return std::sqrt(c.wake_core_radius * c.wake_core_radius + 4 * c.core_growth_factor * c.viscosity * line * c.dt);
+}
+
 void AeroSolver::update_strengths(int w) {
   Sheet& s = sheets_[w];
   const std::span<const double> g(s.gamma);
@@ -266,12 +313,36 @@ void AeroSolver::update_strengths(int w) {
   sheet_segment_strengths(g.subspan(bound, shed * ns), shed, ns, s.span_shed, s.stream_shed);
   const int far = std::max(s.wake_rows - 1, 0);
   sheet_segment_strengths(g.subspan(bound + shed * ns, far * ns), far, ns, s.span_far, s.stream_far);
+  if (config_.core_growth)  // far view line l is wake line l + 1
+    for (int r = 0; r <= far; ++r)
+      for (int j = 0; j <= ns; ++j) {
+        const int k = r * (ns + 1) + j;
+        s.span_core2_far[k] = std::pow(wake_line_core_radius(r + 1), 2);
+        if (r < far) s.stream_core2_far[k] = std::pow(wake_line_core_radius(r + 1.5), 2);
+      }
+  if (particle_wake_ && s.wake_rows > 0) {
+    // The lattice's oldest line is also the leading side of the row made particles last (make_particles).
+    const int cols1 = ns + 1;
+    for (int j = 0; j < ns; ++j) {
+      const double behind = kInv4Pi * last_converted_[w][j];
+      if (s.wake_rows >= 2) {
+        s.span_far[far * cols1 + j] += behind;
+      } else {
+        s.span_near[(s.n_chord + 1) * cols1 + j] += behind;
+        s.span_shed[cols1 + j] += behind;
+      }
+    }
+  }
 }
 
 void AeroSolver::add_far_wake_view(int w) {
   const Sheet& s = sheets_[w];
-  if (s.wake_rows > 1)
-    views_.push_back(view(w, s.n_chord + 1, s.wake_rows - 1, s.span_far, s.stream_far, config_.wake_core_radius));
+  if (s.wake_rows <= 1) return;
+  views_.push_back(view(w, s.n_chord + 1, s.wake_rows - 1, s.span_far, s.stream_far, config_.wake_core_radius));
+  if (config_.core_growth) {
+    views_.back().span_core2 = s.span_core2_far.data();
+    views_.back().stream_core2 = s.stream_core2_far.data();
+  }
 }
 
 void AeroSolver::add_sheet_views(int w) {
@@ -371,6 +442,7 @@ const AeroSolution& AeroSolver::solve(std::span<const WingShape> shapes) {
   }
   if (!views_.empty())
     biot_savart_.add(views_, targets_, config_.symmetric ? Images::both : Images::none, velocities_);
+  add_particle_velocity(targets_, velocities_);
   for (int w = 0; w < n_wings; ++w) {
     WingSolution& ws = solution_.wings[w];
     for (int q = 0; q < ws.lattice.panels(); ++q) {
@@ -537,6 +609,7 @@ void AeroSolver::add_vortex_force() {
   for (int w = 0; w < n_wings; ++w)
     add_sheet_views(w);
   biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
+  add_particle_velocity(targets_, velocities_);
 
   std::size_t k = 0;
   TotalLoads& tot = solution_.totals;
@@ -571,6 +644,94 @@ void AeroSolver::add_vortex_force() {
   }
 }
 
+namespace {
+// The segments of a sheet view (biot_savart.hpp) with a strength and a length (a pointed tip's chord has
+// none), with their cores.
+void append_segments(const SheetView& v, SegmentSet& out) {
+  const int cols1 = v.cols + 1;
+  auto node = [&](int k) { return Vec3(v.x[k], v.y[k], v.z[k]); };
+  auto add = [&](int a, int b, double strength, const double* core2) {
+    if (strength != 0 && node(a) != node(b)) out.add(node(a), node(b), strength, core2 ? std::sqrt(core2[a]) : v.core_radius);
+  };
+  for (int k = 0; k + 1 < v.nodes(); ++k) add(k, k + 1, v.span_strength[k], v.span_core2);
+  for (int k = 0; k < v.rows * cols1; ++k) add(k, k + cols1, v.stream_strength[k], v.stream_core2);
+}
+}  // namespace
+
+void AeroSolver::add_particle_velocity(std::span<const Vec3> points, std::span<Vec3> out) {
+  if (particle_wake_) particle_wake_->add_velocity(points, out);
+}
+
+// The particles' rates from themselves and from the whole lattice: views_ holds every sheet (commit()).
+double AeroSolver::particle_rates() {
+  lattice_segments_.clear();
+  for (const SheetView& v : views_) append_segments(v, lattice_segments_);
+  return particle_wake_->compute_rates(lattice_segments_);
+}
+
+// The oldest ring row of wing w's lattice wake becomes particles (docs/aero.md, "Vortex particles"). Every
+// wake line goes once, with its net strength: the row's trailing line (shared with the row made particles
+// before it) and its streamwise sides (each shared with the spanwise neighbour); its leading line stays the
+// lattice's oldest line and carries this row's share until the next row goes (update_strengths). A segment of
+// length l becomes l / spacing particles (rounded, at least one) of core sigma, sigma^2 = sigma_0^2 +
+// 2 nu t_age (the spreading since it was shed).
+void AeroSolver::make_particles(int w) {
+  Sheet& s = sheets_[w];
+  const int ns = s.n_span, cols1 = ns + 1, k = s.wake_rows - 1;  // ring row k, lines k (leading), k + 1
+  auto node = [&](int line, int j) {
+    const int n = (s.n_chord + line) * cols1 + j;
+    return Vec3(s.x[n], s.y[n], s.z[n]);
+  };
+  const double* g = s.gamma.data() + (s.n_chord + k) * ns;
+  const double spacing = particle_spacing_[w], sigma2 = particle_core_[w] * particle_core_[w];
+  auto core = [&](double age) { return std::sqrt(sigma2 + 2 * config_.viscosity * age); };
+  std::vector<double>& behind = last_converted_[w];
+  for (int j = 0; j < ns; ++j)
+    particle_wake_->add_segment(node(k + 1, j), node(k + 1, j + 1), behind[j] - g[j], spacing,
+                                core((k + 1) * config_.dt));
+  // A joined root's streamwise sides cancel with their images (as the lattice's do): no particles, which
+  // would sit on the symmetry plane as null pairs with their images.
+  const int first = config_.symmetric && config_.root_joined ? 1 : 0;
+  for (int j = first; j <= ns; ++j)
+    particle_wake_->add_segment(node(k, j), node(k + 1, j), (j > 0 ? g[j - 1] : 0.0) - (j < ns ? g[j] : 0.0), spacing,
+                                core((k + 0.5) * config_.dt));
+  behind.assign(g, g + ns);
+  --s.wake_rows;
+}
+
+void AeroSolver::remove_far_particles() {
+  std::vector<Box> boxes;
+  for (const WingSolution& ws : solution_.wings) {
+    Box b{Vec3::Constant(HUGE_VAL), Vec3::Constant(-HUGE_VAL)};
+    for (const auto* points : {&ws.lattice.corners, &ws.lattice.ring_corners})
+      for (const Vec3& p : *points) {
+        b.lo = b.lo.cwiseMin(p);
+        b.hi = b.hi.cwiseMax(p);
+      }
+    boxes.push_back(b);
+    if (config_.symmetric) boxes.push_back({Vec3(b.lo.x(), -b.hi.y(), b.lo.z()), Vec3(b.hi.x(), -b.lo.y(), b.hi.z())});
+  }
+  particle_wake_->remove_far(boxes, config_.particle_removal_distance);
+}
+
+const ParticleField& AeroSolver::particles() const {
+  static const ParticleField kNone;
+  return particle_wake_ ? particle_wake_->particles() : kNone;
+}
+
+ParticleWakeSummary AeroSolver::particle_summary() const {
+  ParticleWakeSummary out;
+  if (!particle_wake_) return out;
+  const ParticleField& f = particle_wake_->particles();
+  out.particles = f.size();
+  out.total_vorticity = total_vorticity(f);
+  out.vorticity_drift = out.total_vorticity - (particle_wake_->added_vorticity() - particle_wake_->removed_vorticity());
+  out.linear_impulse = linear_impulse(f);
+  out.pair_evaluations = particle_wake_->counts().pairs;
+  out.cell_evaluations = particle_wake_->counts().cells;
+  return out;
+}
+
 void AeroSolver::commit(AeroSnapshot* snapshot) {
   if (!solved_ || solution_.step != step_) throw std::logic_error("AeroSolver::commit() without a solve of this step");
   const AeroConfig& c = config_;
@@ -580,25 +741,33 @@ void AeroSolver::commit(AeroSnapshot* snapshot) {
     targets_.clear();
     for (int w = 0; w < n_wings; ++w) {
       const Sheet& s = sheets_[w];
-      if (s.wake_rows + 1 > c.steps)
+      if (s.n_chord + s.wake_rows + 1 > s.capacity_rows)
         throw InputError("[aero] steps", 0, "the run is longer than the " + std::to_string(c.steps) + " steps preallocated");
       const int first = s.n_chord * (s.n_span + 1), last = (s.n_chord + s.wake_rows + 1) * (s.n_span + 1);
       for (int k = first; k < last; ++k) targets_.emplace_back(s.x[k], s.y[k], s.z[k]);
     }
     velocities_.assign(targets_.size(), Vec3::Zero());
-    if (c.wake == WakeModel::free) {
+    if (c.wake == WakeModel::free || c.wake == WakeModel::particles) {
       views_.clear();
       for (int w = 0; w < n_wings; ++w) {
         update_strengths(w);
         add_sheet_views(w);
       }
       biot_savart_.add(views_, targets_, c.symmetric ? Images::both : Images::none, velocities_);
+      add_particle_velocity(targets_, velocities_);
       const double limit = c.blowup_speed_ratio * u_ref_;
       for (std::size_t k = 0; k < velocities_.size(); ++k) {
         const double speed = velocities_[k].norm();
         if (!(speed <= limit))
           throw NumericalError(step_label(step_, time()) + ": wake blow-up, induced speed " + std::to_string(speed) +
                                " m/s at a wake node exceeds " + std::to_string(c.blowup_speed_ratio) + " x U_ref");
+      }
+      if (particle_wake_) {
+        const double speed = particle_rates();
+        if (!(speed <= limit))
+          throw NumericalError(step_label(step_, time()) + ": particle wake blow-up, induced speed " +
+                               std::to_string(speed) + " m/s at a particle exceeds " +
+                               std::to_string(c.blowup_speed_ratio) + " x U_ref");
       }
     }
   }
@@ -628,6 +797,12 @@ void AeroSolver::commit(AeroSnapshot* snapshot) {
       std::copy(s.gamma.begin() + bound - s.n_span, s.gamma.begin() + bound, s.gamma.begin() + bound);
       ++s.wake_rows;
     }
+  }
+  if (particle_wake_) {
+    particle_wake_->advance(v_inf_, c.dt);
+    for (int w = 0; w < n_wings; ++w)
+      while (sheets_[w].wake_rows > c.lattice_rows) make_particles(w);
+    if (std::isfinite(c.particle_removal_distance)) remove_far_particles();
   }
   ++step_;
   solved_ = false;
