@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "core/case/case_run.hpp"
+#include "core/case/input/wing_model_file.hpp"
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
 
@@ -70,7 +71,7 @@ int check(const std::string& case_file) {
   std::printf("\n");
   if (const auto& st = spec.structure)
     std::printf("structure %s, %s dofs, %s skin, %d modes\n", st->model_or_moth().string().c_str(),
-                name_of(kDofSetNames, st->dofs), name_of(kSkinModelNames, st->skin),
+                name_of(kDofSetNames, st->dofs), name_of(kSkinModelNames, st->skin_for(load_wing_model(st->model_or_moth()))),
                 st->modes);
   if (spec.structure) {
     const CouplingOptions& c = spec.coupling;

@@ -29,6 +29,7 @@ void register_figures_command(CLI::App& app, Action& action);  // app/cmd_figure
 void register_check_command(CLI::App& app, Action& action);  // app/cmd_check.cpp
 void register_run_command(CLI::App& app, Action& action);    // app/cmd_run.cpp
 void register_modes_command(CLI::App& app, Action& action);  // app/cmd_modes.cpp
+void register_calibrate_command(CLI::App& app, Action& action);  // app/cmd_calibrate.cpp
 void register_render_command(CLI::App& app, Action& action);  // app/cmd_render.cpp
 void register_view_command(CLI::App& app, Action& action);   // app/cmd_view.cpp
 

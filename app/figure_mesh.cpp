@@ -10,7 +10,7 @@ namespace flapsim::app {
 
 scene::Scene mesh_figure(const FigureOptions& options) {
   const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  const Lattice lattice = make_lattice(model.planform, {options.lattice_chordwise, options.lattice_spanwise});
+  const Lattice lattice = make_lattice(*model.planform, {options.lattice_chordwise, options.lattice_spanwise});
   return scene::mesh_figure_scene(model, lattice, mass_properties(model).mass);
 }
 

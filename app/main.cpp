@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   register_check_command(app, action);
   register_run_command(app, action);
   register_modes_command(app, action);
+  register_calibrate_command(app, action);
   register_render_command(app, action);
   register_view_command(app, action);
   try {

@@ -3,22 +3,16 @@
 // of 10 modes.
 #include <benchmark/benchmark.h>
 
-#include "core/case/input/wing_model_file.hpp"
-#include "core/io/staged_output.hpp"
-#include "core/structure/moth_calibration.hpp"
+#include "tests/support/moth_calibrations.hpp"
 
 using namespace flapsim;
+using namespace flapsim::test_support;
 
 namespace {
 
-const WingModel& moth() {
-  static const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  return model;
-}
-
 // Argument: the MothCalibration set-up (0 span thirds + plate, 1 venation + plate, 2 venation + membrane + springs).
 StiffnessParametrisation parametrisation(benchmark::State& state) {
-  const CalibrationSetup setup = moth_calibration_setup(moth(), static_cast<MothCalibration>(state.range(0)));
+  const MothCalibrationSetup setup = moth_calibration_setup(static_cast<MothCalibration>(state.range(0)));
   return {setup.wing, setup.options, setup.parameters};
 }
 

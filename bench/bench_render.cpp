@@ -33,12 +33,12 @@ namespace {
 
 scene::Scene moth_mesh_figure() {
   const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  return scene::mesh_figure_scene(model, make_lattice(model.planform, {8, 16}), mass_properties(model).mass);
+  return scene::mesh_figure_scene(model, make_lattice(*model.planform, {8, 16}), mass_properties(model).mass);
 }
 
 void BM_BuildMeshFigureScene(benchmark::State& state) {
   const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  const Lattice lattice = make_lattice(model.planform, {8, 16});
+  const Lattice lattice = make_lattice(*model.planform, {8, 16});
   const double mass = mass_properties(model).mass;
   for (auto _ : state) benchmark::DoNotOptimize(scene::mesh_figure_scene(model, lattice, mass));
 }

@@ -30,7 +30,7 @@ int animate_mode(const ModesResult& result, const ModeAnimation& a, const std::f
   check_mode_animation(a, static_cast<int>(result.modes.size()));
   const Dimensions size = parse_image_size(a.size);
   const Mode& mode = result.modes[a.mode - 1];
-  const double exaggeration = 0.25 * result.model.wing.planform.span();  // as the modes figure draws it
+  const double exaggeration = 0.25 * result.model.wing.span();  // as the modes figure draws it
   const std::string name = "mode_" + std::to_string(a.mode);
   StagedOutput out(dir);
   try {

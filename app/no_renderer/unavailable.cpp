@@ -4,6 +4,7 @@
 
 #include "app/commands.hpp"
 #include "app/draw/mode_animation.hpp"
+#include "app/draw/modes_plot.hpp"
 #include "app/draw/render_job.hpp"
 #include "app/draw/wing_beat_plot.hpp"
 #include "app/figure.hpp"
@@ -20,6 +21,9 @@ int draw_figures(const FiguresRequest&) { unavailable("figures"); }
 int render_case(const RenderRequest&) { unavailable("rendered frames"); }
 void check_mode_animation(const ModeAnimation&, int) { unavailable("mode animations"); }
 int animate_mode(const ModesResult&, const ModeAnimation&, const std::filesystem::path&) { unavailable("mode animations"); }
+void write_modes_plot(const std::filesystem::path&, const ModesResult&, const ModesPlotOptions&) {
+  unavailable("mode plots");
+}
 void write_wing_beat_plot(const std::filesystem::path&, const std::string&, double, const WingBeatPlotOptions&) {
   unavailable("wing-beat plots");
 }

@@ -51,7 +51,7 @@ CaseParameters parameters_of(const CaseSpec& spec) {
   if (spec.structure)
     p.stiffness_factor = spec.structure->stiffness_factor
                              ? *spec.structure->stiffness_factor
-                             : load_wing_model(spec.structure->model_or_moth()).corrugation_bending_factor;
+                             : load_wing_model(spec.structure->model_or_moth()).out_of_plane_stiffness_factor;
   p.wake = spec.wake.model;
   p.wing = spec.coupling.condition;
   return p;

@@ -8,11 +8,20 @@
 namespace flapsim {
 namespace {
 
+// A model's outline, the aerodynamic surface of a case's wing (a bare structure has none).
+Planform wing_model_outline(const std::filesystem::path& model_toml) {
+  WingModel model = load_wing_model(model_toml);
+  if (!model.planform)
+    throw InputError(model_toml.string(), 0,
+                     "outline: missing; a case's wing needs the model's planform outline (a CSV file of x_m,y_m)");
+  return std::move(*model.planform);
+}
+
 Planform make_planform(const WingSpec& w) {
   switch (w.planform) {
     case PlanformKind::Rectangle: return Planform::rectangle(w.semispan(), w.chord);
     case PlanformKind::Ellipse: return Planform::ellipse(w.semispan(), w.chord);
-    case PlanformKind::Moth: return load_wing_model(w.model).planform;
+    case PlanformKind::Moth: return wing_model_outline(w.model);
   }
   throw std::logic_error("unknown planform kind");
 }

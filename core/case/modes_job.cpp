@@ -5,6 +5,8 @@
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/staged_output.hpp"
+#include "core/output/wing_model_files.hpp"
+#include "core/structure/mesh_refinement.hpp"
 #include "core/structure/modal_output.hpp"
 
 namespace flapsim {
@@ -33,17 +35,36 @@ StructureOptions modes_job_options(const ModesJob& job) {
     }
   }
   if (job.modes) options.modes = *job.modes;
+  if (job.skin) options.skin = job.skin;
+  if (job.stiffness_factor) options.stiffness_factor = job.stiffness_factor;
+  if (job.dofs) options.dofs = *job.dofs;
   return options;
 }
 
-ModesResult run_modes_job(const ModesJob& job) {
+ModesResult find_modes(const ModesJob& job) {
+  if (job.refine < 1) throw InputError("--refine: expected a whole number >= 1, got " + std::to_string(job.refine));
   const StructureOptions options = modes_job_options(job);
-  StagedOutput out(job.output_dir);
-  ModesResult result{assemble_fe_model(load_wing_model(options.model), options), {}};
+  WingModel wing = load_wing_model(options.model);
+  if (job.refine > 1) wing = refine_wing_model(wing, job.refine);
+  // The model as analysed, so that its files (model_output) give these modes with no options.
+  wing.skin = options.skin_for(wing);
+  wing.out_of_plane_stiffness_factor = options.factor_for(wing);
+  ModesResult result{assemble_fe_model(wing, options), {}};
   result.modes = modal_analysis(result.model, {.modes = options.modes});
+  return result;
+}
+
+ModesResult run_modes_job(const ModesJob& job, const ModesExtraOutput& extra) {
+  StagedOutput out(job.output_dir);
+  std::optional<StagedOutput> model_out;
+  if (!job.model_output.empty()) model_out.emplace(job.model_output);
+  const ModesResult result = find_modes(job);
   write_modes_csv(out.file("modes.csv"), result.modes);
   write_mode_shapes_csv(out.file("mode_shapes.csv"), result.model, result.modes);
+  if (extra) extra(result, out);
+  if (model_out) write_wing_model(result.model.wing, *model_out);
   out.commit();
+  if (model_out) model_out->commit();
   return result;
 }
 

@@ -1,11 +1,14 @@
-// The work of `flapsim modes`: natural modes of a wing structure, written to an output directory.
+// The work of `flapsim modes`: natural modes of a wing structure, written to an output directory, and the
+// (refined) model written as files on request.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/io/staged_output.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/modal_analysis.hpp"
 #include "core/structure/structure_options.hpp"
@@ -18,6 +21,12 @@ struct ModesJob {
   std::string input = "moth";
   std::filesystem::path output_dir;
   std::optional<int> modes;  // overrides the options' number of modes
+  // Override the input's options (the command line's --skin, --factor, --dofs).
+  std::optional<SkinModel> skin;
+  std::optional<double> stiffness_factor;
+  std::optional<DofSet> dofs;
+  int refine = 1;                       // every element edge split into this many (mesh_refinement.hpp)
+  std::filesystem::path model_output;   // if set: the (refined) model written here as files
 };
 
 struct ModesResult {
@@ -25,11 +34,19 @@ struct ModesResult {
   std::vector<Mode> modes;
 };
 
-// What `job.input` asks for: the options, with `model` set to the model.toml to load.
+// What `job.input` asks for, with the job's overrides: the options, `model` set to the model.toml to load.
 StructureOptions modes_job_options(const ModesJob& job);
 
-// Loads the model, finds the modes and writes output_dir/modes.csv and output_dir/mode_shapes.csv
-// (modal_output.hpp) through a StagedOutput: nothing is written unless all of it is.
-ModesResult run_modes_job(const ModesJob& job);
+// The job's model (loaded, refined, holding the skin and wing-wide factor it is analysed with) and its
+// modes; nothing written. Throws InputError for refine < 1.
+ModesResult find_modes(const ModesJob& job);
+
+// Files the caller adds to the job's output directory before it is committed (`flapsim modes`: modes.png).
+using ModesExtraOutput = std::function<void(const ModesResult&, const StagedOutput&)>;
+
+// find_modes, then output_dir/modes.csv and output_dir/mode_shapes.csv (modal_output.hpp) and what
+// `extra` adds, through a StagedOutput (nothing is written unless all of it is), and with model_output the
+// model's files (core/output/wing_model_files.hpp) through another.
+ModesResult run_modes_job(const ModesJob& job, const ModesExtraOutput& extra = {});
 
 }  // namespace flapsim

@@ -1,5 +1,6 @@
 #include "core/common/format.hpp"
 
+#include <charconv>
 #include <cstdio>
 
 namespace flapsim {
@@ -8,6 +9,11 @@ std::string format_number(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", value);
   return buf;
+}
+
+std::string exact_number(double value) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
 }
 
 std::string step_label(int step, double t) {

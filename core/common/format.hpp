@@ -8,6 +8,9 @@ namespace flapsim {
 
 // "%g" of a number: "3.36", "1e-12", "0.078125".
 std::string format_number(double value);
+// The shortest text that reads back as the same double ("139.4", "1e-05", "0.1"), for files written to be
+// read again (std::to_chars).
+std::string exact_number(double value);
 
 // "step 82 (t = 0.092342 s)": where in a run a message or a numerical failure belongs, the time to the
 // microsecond with the trailing zeros dropped ("step 0 (t = 0 s)").

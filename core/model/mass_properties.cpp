@@ -56,7 +56,7 @@ MassMoments piece_moments(const Polygon& piece, const SkinSection& section, doub
 
 MassMoments skin_moments(const WingModel& model, const StructElement& e) {
   const SkinSection& section = model.skin_sections[e.section];
-  const double span = model.planform.span();
+  const double span = model.span();
   const double density = model.materials[section.material].density;
   Polygon poly;
   for (int k = 0; k < e.node_count(); ++k) poly.points.push_back(model.nodes[e.nodes[k]].xy);

@@ -15,7 +15,7 @@ namespace {
 Eigen::Vector3d moments(const WingModel& model) {
   MassMoments total;
   for (const auto& e : model.elements) total += element_mass_moments(model, e);
-  const double span = model.planform.span();
+  const double span = model.span();
   return {total.mass, total.first_y / span, total.second_y / (span * span)};
 }
 
@@ -40,7 +40,7 @@ std::vector<double> calibrate_skin_profile(const WingModel& model, int section, 
     skin.profile_thickness[k] = 1.0;
     A.col(k) = moments(probe) - base;
   }
-  const double span = model.planform.span();
+  const double span = model.span();
   const double m = targets.mass;
   const Eigen::Vector3d wanted(m, m * targets.centre_of_mass_y / span,
                                m * std::pow(targets.radius_of_gyration / span, 2));

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "core/common/enum_names.hpp"
+
 namespace flapsim {
 
 // The three stiffness terms against out-of-plane deflection that a corrugation factor multiplies.
@@ -19,6 +21,10 @@ inline constexpr int kStiffnessTerms = 3;
 inline constexpr std::array<StiffnessTerm, kStiffnessTerms> kAllStiffnessTerms{
     StiffnessTerm::BeamBending, StiffnessTerm::BeamTorsion, StiffnessTerm::PlateBending};
 const char* stiffness_term_name(StiffnessTerm term);  // "beam bending", "beam torsion", "plate bending"
+// The terms' names in files and on the command line; a zone's factor of a term is the key <name>_factor.
+inline constexpr EnumNames<StiffnessTerm, kStiffnessTerms> kStiffnessTermNames{{{"beam_bending", StiffnessTerm::BeamBending},
+                                                                                {"beam_torsion", StiffnessTerm::BeamTorsion},
+                                                                                {"plate_bending", StiffnessTerm::PlateBending}}};
 
 // Multipliers of the three terms, indexed by StiffnessTerm.
 using TermFactors = std::array<double, kStiffnessTerms>;

@@ -21,6 +21,13 @@ int WingModel::node_index(int id) const {
   return -1;
 }
 
+double WingModel::span() const {
+  if (planform) return planform->span();
+  double largest = 0.0;
+  for (const auto& n : nodes) largest = std::max(largest, n.xy.y());
+  return largest;
+}
+
 std::string model_label(const WingModel& wing) {
   if (!wing.source.empty()) return wing.source.string();
   return wing.name.empty() ? "wing model" : wing.name;

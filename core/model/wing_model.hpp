@@ -1,5 +1,5 @@
-// The structural wing model: nodes, elements, sections, materials and the planform outline of the
-// aerodynamic surface. A plain description, read from its files by load_wing_model()
+// The structural wing model: nodes, elements, sections, materials, stiffness zones and (optionally) the
+// planform outline of the aerodynamic surface. A plain description, read from its files by load_wing_model()
 // (core/case/input/wing_model_file.hpp; assets/moth/ is the shipped one, docs/wing-model-format.md); the
 // finite-element code builds matrices from it, the scenes draw it.
 #pragma once
@@ -12,6 +12,7 @@
 
 #include "core/common/types.hpp"
 #include "core/geometry/planform.hpp"
+#include "core/model/skin_model.hpp"
 #include "core/model/stiffness_zones.hpp"
 
 namespace flapsim {
@@ -70,7 +71,7 @@ struct SkinSection {
   std::string name;
   int material = 0;
   double thickness_root = 0;  // m, at y = 0 (the first profile value when a profile is given)
-  double thickness_tip = 0;   // m, at y = planform span (the last profile value when a profile is given)
+  double thickness_tip = 0;   // m, at y = span (the last profile value when a profile is given)
   double fibre_angle = 0;     // rad, material axis 1 from the x axis
   std::vector<double> profile_fraction{};   // knots, y / span, increasing from 0 to 1; empty: root-tip law
   std::vector<double> profile_thickness{};  // m, at the knots (same size as profile_fraction)
@@ -80,7 +81,7 @@ struct SkinSection {
 
 // The files a model was read from, for messages of later checks.
 struct WingModelFiles {
-  std::filesystem::path nodes, elements, sections, materials, outline;
+  std::filesystem::path nodes, elements, sections, materials, outline;  // outline empty if the model has none
 };
 
 struct WingModel {
@@ -92,11 +93,16 @@ struct WingModel {
   std::vector<Material> materials;
   std::vector<BeamSection> beam_sections;
   std::vector<SkinSection> skin_sections;
-  Planform planform{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, "default"};
-  double corrugation_bending_factor = 1.0;  // bending stiffness multiplier, Table 2: 300 (Rees 1975)
+  std::optional<Planform> planform;  // the aerodynamic surface's outline; a bare structure may have none
+  // Multiplies the out-of-plane stiffness terms (beam bending EI, beam torsion GJ, plate bending D) of every
+  // element whose zone does not set its own: the corrugation factor, 300 for the moth (Table 2, Rees 1975).
+  double out_of_plane_stiffness_factor = 1.0;
+  SkinModel skin = SkinModel::Membrane;  // the skin the factors were set for (a case may choose another)
   std::vector<StiffnessZone> stiffness_zones;  // corrugation by region; elements name theirs
 
   int node_index(int id) const;  // -1 if no node has this id
+  // The wing radius: the outline's largest y, else the nodes' (the skin thickness laws run from 0 to it).
+  double span() const;
 };
 
 // What to call the model in messages: its model.toml, else its name.

@@ -67,7 +67,7 @@ void add_structure(Scene& scene, const WingModel& model, const Vec3& offset) {
     else
       add_quad(scene, a, b, c, at(model.nodes[e.nodes[3]].xy, offset), skin);
   }
-  const auto& outline_points = model.planform.outline();
+  const auto& outline_points = model.planform ? model.planform->outline() : std::vector<Vec2>{};
   for (std::size_t k = 0; k < outline_points.size(); ++k)
     scene.segments.push_back({at(outline_points[k], offset), at(outline_points[(k + 1) % outline_points.size()], offset),
                               outline, outline_px});
@@ -115,8 +115,8 @@ std::vector<std::pair<std::string, std::string>> mesh_figure_rows(const WingMode
       {"skin elements", std::to_string(quads + triangles) + " (" + std::to_string(quads) + " quad, " +
                             std::to_string(triangles) + " tri)"},
       {"dof", std::to_string(3 * free_nodes) + " (3 per free node)"},
-      {"planform area", format("%.1f mm\u00b2", model.planform.area() * 1e6)},
-      {"wing radius", format("%.2f mm", model.planform.span() * 1e3)},
+      {"planform area", model.planform ? format("%.1f mm\u00b2", model.planform->area() * 1e6) : "no outline"},
+      {"wing radius", format("%.2f mm", model.span() * 1e3)},
       {"mass", mass_kg ? format("%.2f mg", *mass_kg * 1e6) : "not computed"},
       {"lattice", std::to_string(lattice.n_chord) + " x " + std::to_string(lattice.n_span) + " panels"},
   };

@@ -116,7 +116,7 @@ void add_mode_shape(Scene& scene, const FeModel& model, const Mode& mode, double
     triangle(e.nodes[0], e.nodes[1], e.nodes[2]);
     if (e.shape == ElementShape::Quad4) triangle(e.nodes[0], e.nodes[2], e.nodes[3]);
   }
-  const auto& outline = wing.planform.outline();
+  const auto& outline = wing.planform ? wing.planform->outline() : std::vector<Vec2>{};
   for (std::size_t k = 0; k < outline.size(); ++k) {
     const Vec2& a = outline[k];
     const Vec2& b = outline[(k + 1) % outline.size()];
@@ -152,7 +152,7 @@ Scene mode_scene(const FeModel& model, const Mode& mode, double exaggeration, do
 Scene modes_figure_scene(const FeModel& model, const std::vector<Mode>& modes) {
   if (modes.empty()) throw InputError("modes figure: no modes to draw");
   const std::size_t count = std::min<std::size_t>(modes.size(), 4);
-  const double exaggeration = 0.25 * model.wing.planform.span();
+  const double exaggeration = 0.25 * model.wing.span();
   const ViewAxes view = oblique_view();
 
   // One wing's extent in the image (deflected either way) sets the grid's pitch.

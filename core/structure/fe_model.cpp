@@ -56,7 +56,7 @@ SkinPatch skin_patch(const WingModel& wing, const StructElement& e) {
   SkinPatch patch;
   patch.corners = e.node_count();
   for (int k = 0; k < patch.corners; ++k) patch.xy[k] = wing.nodes[e.nodes[k]].xy;
-  patch.thickness = [&section = wing.skin_sections[e.section], span = wing.planform.span()](double y) {
+  patch.thickness = [&section = wing.skin_sections[e.section], span = wing.span()](double y) {
     return section.thickness(y, span);
   };
   return patch;
@@ -180,8 +180,8 @@ FeModel assemble_fe_model(const WingModel& wing, const StructureOptions& options
 }
 
 FeModel assemble_fe_model(const WingModel& wing, const StructureOptions& options, DofMap dofs) {
-  SparseMatrix K = assemble_stiffness(wing, dofs, options.skin, stiffness_scaling(wing, options));
-  SparseMatrix M = assemble_mass(wing, dofs, options.skin);
+  SparseMatrix K = assemble_stiffness(wing, dofs, options.skin_for(wing), stiffness_scaling(wing, options));
+  SparseMatrix M = assemble_mass(wing, dofs, options.skin_for(wing));
   return {wing, options, std::move(dofs), std::move(K), std::move(M)};
 }
 

@@ -53,6 +53,18 @@ std::string Mode::label() const {
   return std::to_string(order) + suffix + " " + name;
 }
 
+std::optional<ModeLabel> parse_mode_label(const std::string& text) {
+  const std::size_t digits = text.find_first_not_of("0123456789");
+  if (digits == 0 || digits == std::string::npos || digits > 4) return std::nullopt;
+  Mode mode;
+  mode.order = std::stoi(text.substr(0, digits));
+  for (ModeKind kind : {ModeKind::Bending, ModeKind::Torsion, ModeKind::InPlane}) {
+    mode.kind = kind;
+    if (mode.order > 0 && mode.label() == text) return ModeLabel{kind, mode.order};
+  }
+  return std::nullopt;
+}
+
 std::vector<Mode> modal_analysis(const FeModel& model, const ModalOptions& options) {
   const int n = model.dofs.size();
   if (options.modes < 1 || options.modes > n - 1)

@@ -2,6 +2,7 @@
 // SymGEigsShiftSolver) on a CHOLMOD factor of K - sigma M, each mode classified by its shape.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,14 @@ struct Mode {
 
   std::string label() const;  // "1st bending", "2nd torsion", "1st in-plane", "rigid body"
 };
+
+// The kind and order a label names, as Mode::label() writes them ("1st torsion": torsion, 1; "12th
+// bending"); nullopt for any other text (rigid-body modes carry no order and are not named this way).
+struct ModeLabel {
+  ModeKind kind;
+  int order;
+};
+std::optional<ModeLabel> parse_mode_label(const std::string& text);
 
 struct ModalOptions {
   int modes = 4;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/model/vein_network.hpp"
 
 namespace flapsim {
 namespace {
@@ -53,13 +54,34 @@ std::string unstiffened_freedoms(const FeModel& fe) {
     for (int k = 0; k < fe.dofs.size(); ++k)
       if (static_cast<int>(fe.dofs.dof_of(k)) == d && fe.K.coeff(k, k) == 0.0) nodes.push_back(fe.dofs.node_of(k));
     if (nodes.empty()) continue;
-    std::string reason = std::string("no stiffness in ") + dof_name(static_cast<Dof>(d)) + " at " +
-                         node_list(fe.wing, nodes);
-    if (fe.options.skin == SkinModel::Membrane && d >= static_cast<int>(Dof::W) && d <= static_cast<int>(Dof::ThetaY))
-      reason += " (on no beam, and a membrane skin has no out-of-plane stiffness: use skin = \"plate\")";
-    return reason;
+    return std::string("no stiffness in ") + dof_name(static_cast<Dof>(d)) + " at " + node_list(fe.wing, nodes);
   }
   return "";
+}
+
+// The membrane skin carries no out-of-plane stiffness, so only veins (beams) hold a node out of plane: every
+// free node must lie on a vein and every vein network must reach a clamped node. Throws naming the first
+// node or beam that does not, at its line of the model's files if it was read from them.
+void require_veins_hold_membrane(const WingModel& wing) {
+  const std::string remedy = " (use the plate skin: skin = \"plate\" in [structure] or the model, or --skin plate)";
+  if (const auto off = free_nodes_off_veins(wing); !off.empty()) {
+    const StructNode& n = wing.nodes[off.front()];
+    if (wing.files.nodes.empty())
+      throw InputError(model_label(wing), 0, "free " + node_list(wing, off) + (off.size() == 1 ? " lies" : " lie") +
+                                                 " on no vein (beam element): the membrane skin gives no " +
+                                                 "out-of-plane stiffness" + remedy);
+    throw InputError(wing.files.nodes.string(), n.source_line,
+                     "free node " + std::to_string(n.id) +
+                         " lies on no vein (beam element): the membrane skin gives it no out-of-plane stiffness" + remedy);
+  }
+  if (const auto detached = beams_detached_from_root(wing); !detached.empty()) {
+    const StructElement& e = wing.elements[detached.front()];
+    const std::string problem = "beam " + std::to_string(e.id) +
+                                " belongs to a vein network that reaches no clamped node, and the membrane skin " +
+                                "does not hold it out of plane" + remedy;
+    if (wing.files.elements.empty()) throw InputError(model_label(wing), 0, problem);
+    throw InputError(wing.files.elements.string(), e.source_line, problem);
+  }
 }
 
 }  // namespace
@@ -78,6 +100,7 @@ void require_supported(const FeModel& fe) {
   if (const auto loose = nodes_not_connected_to_support(fe.wing, fe.dofs); !loose.empty())
     throw InputError(where, 0, singular + node_list(fe.wing, loose) + (loose.size() == 1 ? " is" : " are") +
                                    " not connected to the clamped root by any element");
+  if (fe.options.skin_for(fe.wing) == SkinModel::Membrane) require_veins_hold_membrane(fe.wing);
   if (const std::string reason = unstiffened_freedoms(fe); !reason.empty())
     throw InputError(where, 0, singular + reason);
 }

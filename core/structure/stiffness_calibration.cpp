@@ -234,6 +234,7 @@ class LevenbergMarquardt {
         continue;
       }
       history.push_back(iterate_of(*trial, damping_, rejected));
+      if (settings_.on_step) settings_.on_step(history.back());
       damping_ = std::max(kMinDamping, damping_ * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
       growth_ = 2.0;
       const double reduction = (current_.cost - trial->cost) / current_.cost;
@@ -272,11 +273,15 @@ const char* calibration_status_name(CalibrationStatus status) {
   return "";
 }
 
-double CalibrationResult::max_relative_error(const std::vector<FrequencyTarget>& targets) const {
+double CalibrationIterate::max_relative_error(const std::vector<FrequencyTarget>& targets) const {
   double worst = 0.0;
   for (std::size_t k = 0; k < targets.size(); ++k)
-    worst = std::max(worst, std::abs(modes[tracked[k]].frequency_hz / targets[k].frequency_hz - 1.0));
+    worst = std::max(worst, std::abs(frequencies_hz[static_cast<Eigen::Index>(k)] / targets[k].frequency_hz - 1.0));
   return worst;
+}
+
+double CalibrationResult::max_relative_error(const std::vector<FrequencyTarget>& targets) const {
+  return history.back().max_relative_error(targets);
 }
 
 bool CalibrationResult::tracked_modes_are_lowest() const { return tracked_are_lowest(tracked); }

@@ -10,6 +10,7 @@
 // target's. Stopping rules after MINPACK's lmder (More, Garbow & Hillstrom, ANL-80-74, 1980).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,16 @@ struct FrequencyTarget {
   int order = 1;
 };
 
+struct CalibrationIterate {
+  Eigen::VectorXd parameters;      // p, (n_param)
+  Eigen::VectorXd frequencies_hz;  // the tracked modes' frequencies, by target, (n_target)
+  double cost = 0;                 // 1/2 sum_k ln(f_k / target_k)^2, plus the prior's terms if any
+  double damping = 0;              // lambda of the step that reached it; 0 for the start
+  int rejected_steps = 0;          // trial steps rejected before it
+
+  double max_relative_error(const std::vector<FrequencyTarget>& targets) const;  // max_k |f_k / target_k - 1|
+};
+
 struct CalibrationSettings {
   int extra_modes = 6;            // modes computed beyond the targets: the candidates a tracked mode may move among
   int max_iterations = 60;        // accepted steps
@@ -44,6 +55,8 @@ struct CalibrationSettings {
   // Adds the residuals prior_weight ln(p_i / p_i,start): among the values that meet the targets the fit
   // takes those closest to the start (Tikhonov regularisation, for more parameters than targets); 0: off.
   double prior_weight = 0.0;
+  // Called with each accepted step (progress lines); it may throw to stop the fit (Interrupted).
+  std::function<void(const CalibrationIterate&)> on_step;
 };
 
 enum class CalibrationStatus {
@@ -53,14 +66,6 @@ enum class CalibrationStatus {
   NumericalFailure,  // a modal analysis failed at a trial point (message says which)
 };
 const char* calibration_status_name(CalibrationStatus status);  // "converged", "iteration limit", ...
-
-struct CalibrationIterate {
-  Eigen::VectorXd parameters;      // p, (n_param)
-  Eigen::VectorXd frequencies_hz;  // the tracked modes' frequencies, by target, (n_target)
-  double cost = 0;                 // 1/2 sum_k ln(f_k / target_k)^2, plus the prior's terms if any
-  double damping = 0;              // lambda of the step that reached it; 0 for the start
-  int rejected_steps = 0;          // trial steps rejected before it
-};
 
 struct CalibrationResult {
   CalibrationStatus status = CalibrationStatus::Converged;

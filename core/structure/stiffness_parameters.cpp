@@ -114,8 +114,8 @@ FeModel unparametrised_model(const WingModel& wing, const StructureOptions& opti
                              const std::vector<StiffnessParameter>& parameters) {
   DofMap dofs(wing, options.dofs);
   const StiffnessScaling rest = part_scaling(wing, stiffness_scaling(wing, options), Ownership(wing, parameters), -1);
-  SparseMatrix K0 = assemble_stiffness(wing, dofs, options.skin, rest);
-  SparseMatrix M = assemble_mass(wing, dofs, options.skin);
+  SparseMatrix K0 = assemble_stiffness(wing, dofs, options.skin_for(wing), rest);
+  SparseMatrix M = assemble_mass(wing, dofs, options.skin_for(wing));
   return {wing, options, std::move(dofs), std::move(K0), std::move(M)};
 }
 
@@ -124,7 +124,7 @@ std::vector<SparseMatrix> stiffness_derivatives(const FeModel& base, const std::
   const StiffnessScaling own = stiffness_scaling(base.wing, base.options);
   std::vector<SparseMatrix> derivatives;
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    derivatives.push_back(assemble_stiffness(base.wing, base.dofs, base.options.skin,
+    derivatives.push_back(assemble_stiffness(base.wing, base.dofs, base.options.skin_for(base.wing),
                                              part_scaling(base.wing, own, owners, static_cast<int>(i))));
     if (derivatives.back().norm() == 0.0)
       ParameterCheck(base.wing, parameters[i])

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/common/enum_names.hpp"
+#include "core/model/skin_model.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/model/wing_model.hpp"
 #include "core/structure/dof_map.hpp"
@@ -14,23 +15,18 @@ namespace flapsim {
 
 inline constexpr EnumNames<DofSet, 2> kDofSetNames{{{"paper", DofSet::Paper}, {"full", DofSet::Full}}};
 
-enum class SkinModel {
-  Membrane,  // Smith (1996): plane-stress membranes; out of plane the skin carries mass only
-  Plate,     // membranes plus DKT plate bending, so the skin also carries out-of-plane stiffness
-};
-inline constexpr EnumNames<SkinModel, 2> kSkinModelNames{{{"membrane", SkinModel::Membrane}, {"plate", SkinModel::Plate}}};
-
 struct StructureOptions {
   std::filesystem::path model;  // the model.toml; empty means the shipped moth (assets/moth/model.toml)
   DofSet dofs = DofSet::Paper;
-  SkinModel skin = SkinModel::Membrane;
-  // Multiplies the out-of-plane stiffness of the whole wing: beam EI about the in-plane axis and GJ, and
-  // plate D; not EA, in-plane EI or the membrane (docs/structure.md). Unset: the model's
-  // corrugation_bending_factor (the moth's: 300, Smith 1996 Table 2 after Rees 1975).
+  std::optional<SkinModel> skin;  // unset: the model's skin
+  // Multiplies the out-of-plane stiffness of the wing outside the zones that set their own: beam EI about
+  // the in-plane axis and GJ, and plate D; not EA, in-plane EI or the membrane (docs/structure.md). Unset:
+  // the model's out_of_plane_stiffness_factor (the moth's: 300, Smith 1996 Table 2 after Rees 1975).
   std::optional<double> stiffness_factor;
   int modes = 4;  // lowest natural modes to find
 
-  double factor_for(const WingModel& wing) const { return stiffness_factor.value_or(wing.corrugation_bending_factor); }
+  double factor_for(const WingModel& wing) const { return stiffness_factor.value_or(wing.out_of_plane_stiffness_factor); }
+  SkinModel skin_for(const WingModel& wing) const { return skin.value_or(wing.skin); }
   std::filesystem::path model_or_moth() const { return model.empty() ? asset_path("moth/model.toml") : model; }
 };
 

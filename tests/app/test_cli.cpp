@@ -384,3 +384,94 @@ TEST_F(Cli, RunVtkWithoutSnapshotsExitsTwoBeforeAnyWork) {
 }
 
 }  // namespace
+
+// `flapsim modes` and `flapsim calibrate` (docs/structure.md, "Input and output" and "flapsim calibrate").
+
+const std::string kSpanThirdsMoth = std::string(FLAPSIM_CASES_DIR) + "/../moth/span_thirds.toml";
+
+// --skin, --factor and --dofs change the analysis and are echoed; --refine K --write-model writes the
+// refined model, which `flapsim modes` reads back to the same table with no options.
+TEST_F(Cli, ModesOptionsAndTheWrittenModel) {
+  const Result plate = flapsim("modes moth --skin plate --factor 150 --dofs full -n 2 --no-plot --refine 2 --write-model '" +
+                               (dir() / "fine").string() + "' -o '" + (dir() / "a").string() + "'");
+  ASSERT_EQ(plate.status, 0) << plate.err;
+  EXPECT_NE(plate.out.find("full dofs, plate skin, stiffness factor 150"), std::string::npos) << plate.out;
+  EXPECT_EQ(lines_of(read_all(dir() / "a" / "modes.csv")).size(), 3u);  // header and two modes
+  EXPECT_FALSE(fs::exists(dir() / "a" / "modes.png"));
+  const Result again = flapsim("modes '" + (dir() / "fine" / "model.toml").string() + "' --dofs full -n 2 --no-plot -o '" +
+                               (dir() / "b").string() + "'");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_all(dir() / "b" / "modes.csv"), read_all(dir() / "a" / "modes.csv"));
+  const Result membrane = flapsim("modes moth -n 2 --no-plot -o '" + (dir() / "c").string() + "'");
+  ASSERT_EQ(membrane.status, 0) << membrane.err;
+  EXPECT_NE(membrane.out.find("paper dofs, membrane skin, stiffness factor 300"), std::string::npos) << membrane.out;
+  EXPECT_NE(read_all(dir() / "c" / "modes.csv"), read_all(dir() / "a" / "modes.csv"));
+}
+
+TEST_F(Cli, ModesBadOptionsExitTwoWithNothingWritten) {
+  const std::string out = " -o '" + (dir() / "out").string() + "'";
+  const std::pair<const char*, const char*> cases[] = {
+      {"--skin shell", "flapsim: error: --skin: expected membrane or plate, got 'shell'"},
+      {"--dofs some", "flapsim: error: --dofs: expected paper or full, got 'some'"},
+      {"--factor -2", "flapsim: error: --factor: expected a positive number, got -2"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = flapsim(std::string("modes moth ") + args + out);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.err, std::string(message) + "\n");
+    expect_no_output_besides({});
+  }
+}
+
+// The span-zoned moth fitted to Smith's modes: a line per step, the table, the files; the calibrated
+// model runs in `flapsim modes` as written.
+TEST_F(Cli, CalibrateWritesAModelThatModesReads) {
+  const fs::path out = dir() / "cal";
+  const Result r = flapsim("calibrate '" + kSpanThirdsMoth + "' --target 144,474,731,961 --labels '1st bending,1st torsion' "
+                           "--skin plate -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("step 1: cost ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("converged after "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("inner_third "), std::string::npos) << r.out;
+  for (const char* name : {"model.toml", "nodes.csv", "elements.csv", "sections.toml", "materials.toml", "outline.csv",
+                           "modes.csv", "targets.csv", "parameters.csv", "mac.csv", "history.csv"})
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  const Result modes = flapsim("modes '" + (out / "model.toml").string() + "' --no-plot -o '" + (dir() / "m").string() + "'");
+  ASSERT_EQ(modes.status, 0) << modes.err;
+  EXPECT_NE(modes.out.find("plate skin"), std::string::npos) << modes.out;
+  const auto calibrated = lines_of(read_all(out / "modes.csv")), analysed = lines_of(read_all(dir() / "m" / "modes.csv"));
+  ASSERT_EQ(analysed.size(), 5u);
+  for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(analysed[k], calibrated[k]);
+}
+
+// A fit that does not converge exits 3 with its best point written; bad input exits 2 with nothing.
+TEST_F(Cli, CalibrateExitStatuses) {
+  const std::string base = "calibrate '" + kSpanThirdsMoth + "' --skin plate -o '" + (dir() / "out").string() + "' ";
+  const std::string smith = "--target 144,474,731,961 ";
+  const Result stopped = flapsim(base + smith + "--max-iterations 1 -q");
+  EXPECT_EQ(stopped.status, 3);
+  EXPECT_EQ(stopped.err.rfind("flapsim: numerical error: the fit did not converge (iteration limit", 0), 0u) << stopped.err;
+  EXPECT_TRUE(fs::exists(dir() / "out" / "model.toml"));
+  EXPECT_EQ(lines_of(read_all(dir() / "out" / "history.csv")).size(), 3u);  // header, start, one step
+  fs::remove_all(dir() / "out");
+
+  std::string many = "--target 100";
+  for (int k = 0; k < 160; ++k) many += ",100";
+  const std::pair<std::string, std::string> cases[] = {
+      {smith + "--factor-bounds 3000,10", "--factor-bounds: expected LOWER,UPPER with 0 < LOWER <= UPPER, got 3000,10"},
+      {smith + "--spring-bounds 1", "--spring-bounds: expected LOWER,UPPER (two positive numbers), got '1'"},
+      {smith + "--parameters tip", "--parameters: no stiffness zone 'tip' in " + kSpanThirdsMoth +
+                                       " (its zones: inner_third, middle_third, outer_third)"},
+      {smith + "--labels '1st bending,2nd flapping'", "--labels: '2nd flapping' names no mode"},
+      {many, "161 target frequencies, but the model has 156 modes"},
+      {"--target 144,-5", "--target: expected positive numbers separated by commas, got '144,-5'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = flapsim(base + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.out, "") << args;
+    ASSERT_EQ(lines_of(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    expect_no_output_besides({});
+  }
+}

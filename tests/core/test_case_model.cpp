@@ -43,8 +43,8 @@ TEST(CaseModel, EllipseHasTheAreaOfAQuarterEllipse) {
 TEST(CaseModel, MothPlanformIsTheWingModelsOutline) {
   const CaseModel m = model_of(with_motion("planform = \"moth\"\nsymmetric = true", "kind = \"fixed\""));
   const WingModel wing = load_wing_model(asset_path("moth/model.toml"));
-  EXPECT_DOUBLE_EQ(m.planform.span(), wing.planform.span());
-  EXPECT_DOUBLE_EQ(m.reference_area(), 2 * wing.planform.area());
+  EXPECT_DOUBLE_EQ(m.planform.span(), wing.planform->span());
+  EXPECT_DOUBLE_EQ(m.reference_area(), 2 * wing.planform->area());
 }
 
 TEST(CaseModel, MothModelThatDoesNotExist) {

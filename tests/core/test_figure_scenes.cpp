@@ -81,7 +81,7 @@ TEST(ModeScene, CountsFollowTheModelsElements) {
   const std::vector<Mode> modes = modal_analysis(model, {.modes = 2});
   const Scene s = mode_scene(model, modes[0], 0.01, 0.0);
   EXPECT_EQ(s.triangle_count(), std::size_t(2 * C::quads + C::triangles));
-  const int outline = static_cast<int>(model.wing.planform.outline().size());
+  const int outline = static_cast<int>(model.wing.planform->outline().size());
   EXPECT_EQ(static_cast<int>(s.segments.size()), C::beams + outline);
   ASSERT_TRUE(s.colour_bar.has_value());
   EXPECT_DOUBLE_EQ(s.colour_bar->min, -1.0);

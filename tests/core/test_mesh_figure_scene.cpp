@@ -40,7 +40,7 @@ TEST(MeshFigureScene, StructureCountsEqualTheModelsElementsAndNodes) {
   Scene s;
   add_structure(s, model, Vec3::Zero());
   EXPECT_EQ(s.triangle_count(), std::size_t(2 * C::quads + C::triangles));
-  const int outline_edges = static_cast<int>(model.planform.outline().size());
+  const int outline_edges = static_cast<int>(model.planform->outline().size());
   EXPECT_EQ(static_cast<int>(s.segments.size()), C::beams + outline_edges);
   EXPECT_EQ(static_cast<int>(s.points.size()), C::nodes);
 }
@@ -96,7 +96,7 @@ TEST(MeshFigureScene, LatticeCountsEqualThePanels) {
 
 TEST(MeshFigureScene, FigurePutsTheLatticeBelowTheStructureWithoutOverlap) {
   const WingModel model = handmade_wing_model();
-  const Lattice lat = make_lattice(model.planform, {4, 8});
+  const Lattice lat = make_lattice(*model.planform, {4, 8});
   const Scene s = mesh_figure_scene(model, lat, std::nullopt);
   Bounds structure, lattice;
   for (const Vertex& v : s.triangles) (v.colour == mesh_style::skin ? structure : lattice).add(v.position);
@@ -116,7 +116,7 @@ TEST(MeshFigureScene, FigurePutsTheLatticeBelowTheStructureWithoutOverlap) {
 
 TEST(MeshFigureScene, PanelRowsGiveTheModelsFigures) {
   const WingModel model = handmade_wing_model();
-  const Lattice lat = make_lattice(model.planform, {4, 8});
+  const Lattice lat = make_lattice(*model.planform, {4, 8});
   const auto rows = mesh_figure_rows(model, lat, 3.974e-5);
   auto value = [&](const std::string& name) {
     for (const auto& [n, v] : rows)

@@ -118,3 +118,46 @@ TEST_F(ModesJobTest, BadInputWritesNothing) {
             none.string() + ": no wing model: give [structure] model, or [wing] planform = \"moth\" (or pass a model.toml)");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
+
+// The job's --skin, --factor and --dofs override a case's [structure] (and a model's own).
+TEST_F(ModesJobTest, OptionsOverrideTheCase) {
+  const fs::path case_file = write("case.toml", "[structure]\nmodel = \"strip/model.toml\"\nskin = \"plate\"\n"
+                                                "stiffness_factor = 2\n");
+  ModesJob job{case_file.string(), dir_ / "out", std::nullopt};
+  job.skin = SkinModel::Membrane;
+  job.stiffness_factor = 5.0;
+  job.dofs = DofSet::Full;
+  const StructureOptions o = modes_job_options(job);
+  EXPECT_EQ(o.skin, SkinModel::Membrane);
+  EXPECT_EQ(o.stiffness_factor, 5.0);
+  EXPECT_EQ(o.dofs, DofSet::Full);
+  job.refine = 0;
+  EXPECT_EQ(error_of(job), "--refine: expected a whole number >= 1, got 0");
+}
+
+// --refine K --write-model DIR: the refined model as analysed (its zones, root spring, skin and factor)
+// written as files; reading them back gives the same K and M bit for bit, and so the same modes, with no
+// options.
+TEST_F(ModesJobTest, RefinedModelWrittenAndReadBack) {
+  write("strip/nodes.csv", "id,x_m,y_m,clamped,root_spring_N_m_per_rad\n1,0,0,1,0.003\n2,0.01,0,1,\n3,0,0.01,0,\n"
+                           "4,0.01,0.01,0,\n5,0,0.02,0,\n6,0.01,0.02,0,\n");
+  std::ofstream(dir_ / "strip" / "model.toml", std::ios::app)
+      << "[zones.tip]\nelements = [2, 4, 8]\nbeam_bending_factor = 3.5\nplate_bending_factor = 0.7\n";
+  ModesJob job{(dir_ / "strip" / "model.toml").string(), dir_ / "out", 4};
+  job.skin = SkinModel::Plate;
+  job.stiffness_factor = 1.3;
+  job.refine = 3;
+  job.model_output = dir_ / "fine";
+  const ModesResult refined = run_modes_job(job);
+  const ModesResult read_back = run_modes_job({(dir_ / "fine" / "model.toml").string(), dir_ / "out2", 4});
+  EXPECT_EQ(read_back.model.wing.skin, SkinModel::Plate);
+  EXPECT_EQ(read_back.model.wing.out_of_plane_stiffness_factor, 1.3);
+  ASSERT_EQ(read_back.model.wing.stiffness_zones.size(), 1u);
+  EXPECT_EQ(read_back.model.wing.stiffness_zones[0].factor(StiffnessTerm::BeamBending), 3.5);
+  EXPECT_EQ(read_back.model.wing.elements.size(), refined.model.wing.elements.size());  // 6 x 3 beams, 2 x 9 quads
+  EXPECT_EQ(read_back.model.wing.elements.size(), 36u);
+  EXPECT_EQ(read_back.model.wing.nodes[0].root_spring, 0.003);
+  EXPECT_EQ((read_back.model.K - refined.model.K).norm(), 0.0);
+  EXPECT_EQ((read_back.model.M - refined.model.M).norm(), 0.0);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(read_back.modes[k].frequency_hz, refined.modes[k].frequency_hz);
+}

@@ -27,15 +27,19 @@ std::string error_of(const std::string& text) {
 
 }  // namespace
 
-// Left out, the model is the shipped moth and the stiffness factor the model's own (the moth's 300).
+// Left out, the model is the shipped moth, and the skin and stiffness factor the model's own (the moth's:
+// the membrane, 300).
 TEST(StructureOptions, DefaultsAreThePapers) {
   const StructureOptions o = parse("[structure]\n");
   EXPECT_EQ(o.dofs, DofSet::Paper);
-  EXPECT_EQ(o.skin, SkinModel::Membrane);
+  EXPECT_FALSE(o.skin.has_value());
   EXPECT_FALSE(o.stiffness_factor.has_value());
   WingModel wing;
-  wing.corrugation_bending_factor = 300.0;
+  EXPECT_EQ(o.skin_for(wing), SkinModel::Membrane);
+  wing.out_of_plane_stiffness_factor = 300.0;
+  wing.skin = SkinModel::Plate;
   EXPECT_EQ(o.factor_for(wing), 300.0);
+  EXPECT_EQ(o.skin_for(wing), SkinModel::Plate);
   EXPECT_EQ(o.modes, 4);
   EXPECT_EQ(o.model_or_moth(), asset_path("moth/model.toml"));
 }

@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/staged_output.hpp"
-#include "core/model/moth_zones.hpp"
+#include "core/model/zone_definitions.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/mesh_refinement.hpp"
 #include "core/structure/modal_analysis.hpp"
@@ -27,6 +28,12 @@ constexpr double kLength = 1.0;
 
 const WingModel& moth() {
   static const WingModel model = load_wing_model(asset_path("moth/model.toml"));
+  return model;
+}
+
+// The moth with its six venation zones, none setting a factor (assets/moth/venation_zones.toml).
+const WingModel& venation_zoned_moth() {
+  static const WingModel model = load_wing_model(asset_path("moth/venation_zones.toml"));
   return model;
 }
 
@@ -60,7 +67,7 @@ TEST(StructureZones, WingWideZoneGivesTodaysStiffnessExactly) {
       StructureOptions o;
       o.skin = skin;
       o.dofs = dofs;
-      WingModel everywhere = moth(), unset = with_stiffness_zones(moth(), moth_venation_zones());
+      WingModel everywhere = moth(), unset = venation_zoned_moth();
       everywhere.stiffness_zones = {zone("whole wing", 300.0, 300.0, 300.0)};
       for (auto& e : everywhere.elements) e.zone = 0;
       const FeModel today = assemble_fe_model(moth(), o);
@@ -177,18 +184,21 @@ TEST(StructureZones, BadZonesAndSpringsAreInputErrors) {
             "cantilever: node 1: root spring must be positive, got 0 N m/rad");
 }
 
-// The moth's zones partition its elements (each in exactly one zone, 13 + 27 + 4 + 16 veins, 60 + 17 skin
-// elements); an unknown id or an element named twice is an error naming the zone.
+// The moth's venation zones, read from its file, partition its elements (each in exactly one zone: 13 + 27
+// + 4 + 16 veins, 60 + 17 skin elements); an unknown id or an element named twice is an error naming the
+// zone (zones given in code; the files' errors: WingModelLoader).
 TEST(StructureZones, MothZonesPartitionTheWing) {
-  const WingModel zoned = with_stiffness_zones(moth(), moth_venation_zones());
+  const WingModel& zoned = venation_zoned_moth();
   ASSERT_EQ(zoned.stiffness_zones.size(), 6u);
-  std::vector<int> count(6, 0);
+  std::map<std::string, int> count;
   for (const auto& e : zoned.elements) {
     ASSERT_GE(e.zone, 0) << "element " << e.id;
-    ++count[e.zone];
-    EXPECT_EQ(e.is_beam(), e.zone < 4) << "element " << e.id;
+    const std::string& name = zoned.stiffness_zones[e.zone].name;
+    ++count[name];
+    EXPECT_EQ(e.is_beam(), name.find("field") == std::string::npos) << "element " << e.id;
   }
-  EXPECT_EQ(count, (std::vector<int>{13, 27, 4, 16, 60, 17}));
+  EXPECT_EQ(count, (std::map<std::string, int>{{"leading_edge_veins", 13}, {"forewing_veins", 27}, {"anal_vein", 4},
+                                               {"hindwing_veins", 16}, {"forewing_field", 60}, {"hindwing_field", 17}}));
   EXPECT_EQ(test::input_error_of([&] { with_stiffness_zones(moth(), {{{"tip", {}}, {6, 999}}}); }),
             moth().source.string() + ": stiffness zone 'tip': no element has id 999");
   EXPECT_EQ(test::input_error_of([&] { with_stiffness_zones(moth(), {{{"a", {}}, {6}}, {{"b", {}}, {5, 6}}}); }),
@@ -198,13 +208,14 @@ TEST(StructureZones, MothZonesPartitionTheWing) {
 // Refinement keeps each element's zone (its children inherit it) and the springs of the original root
 // nodes; new root-chord nodes are rigid.
 TEST(StructureZones, RefinementKeepsZonesAndSprings) {
-  WingModel wing = with_stiffness_zones(moth(), moth_venation_zones());
+  WingModel wing = venation_zoned_moth();
   for (auto& node : wing.nodes)
     if (node.clamped) node.root_spring = 0.01;
   const WingModel fine = refine_wing_model(wing, 2);
-  std::vector<int> count(6, 0);
-  for (const auto& e : fine.elements) ++count[e.zone];
-  EXPECT_EQ(count, (std::vector<int>{26, 54, 8, 32, 240, 68}));
+  std::map<std::string, int> count;
+  for (const auto& e : fine.elements) ++count[fine.stiffness_zones[e.zone].name];
+  EXPECT_EQ(count, (std::map<std::string, int>{{"leading_edge_veins", 26}, {"forewing_veins", 54}, {"anal_vein", 8},
+                                               {"hindwing_veins", 32}, {"forewing_field", 240}, {"hindwing_field", 68}}));
   int sprung = 0, clamped = 0;
   for (const auto& node : fine.nodes) {
     clamped += node.clamped;

@@ -9,6 +9,8 @@
 
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
+#include "core/structure/modal_analysis.hpp"
+#include "tests/core/test_structure_models.hpp"
 
 using namespace flapsim;
 namespace fs = std::filesystem;
@@ -118,7 +120,10 @@ TEST_F(WingModelLoader, LoadsTheValidModel) {
   EXPECT_EQ(m.node_index(3), 2);
   EXPECT_EQ(m.elements[3].shape, ElementShape::Quad4);
   EXPECT_EQ(m.elements[3].source_line, 5);
-  EXPECT_EQ(m.corrugation_bending_factor, 1.0);  // not given: no stiffening
+  EXPECT_EQ(m.out_of_plane_stiffness_factor, 1.0);  // not given: no stiffening
+  EXPECT_EQ(m.skin, SkinModel::Membrane);          // not given: the paper's
+  EXPECT_TRUE(m.stiffness_zones.empty());
+  EXPECT_FALSE(m.nodes[0].root_spring.has_value());
   // Tube r_i = 60 um, r_o = 70 um: A = pi (r_o^2 - r_i^2), J = pi/2 (r_o^4 - r_i^4), I = J / 2.
   const BeamSection& vein = m.beam_sections.at(0);
   EXPECT_NEAR(vein.area, M_PI * (49e-10 - 36e-10), 1e-22);
@@ -126,8 +131,8 @@ TEST_F(WingModelLoader, LoadsTheValidModel) {
   EXPECT_NEAR(vein.I_bend, vein.J / 2, 1e-30);
   EXPECT_EQ(m.materials.at(vein.material).density, 1200.0);
   const SkinSection& skin = m.skin_sections.at(0);
-  EXPECT_DOUBLE_EQ(skin.thickness(0.01, m.planform.span()), 44e-6);  // half span: (55 + 33) / 2 um
-  EXPECT_DOUBLE_EQ(m.planform.area(), 0.01 * 0.02);
+  EXPECT_DOUBLE_EQ(skin.thickness(0.01, m.span()), 44e-6);  // half span: (55 + 33) / 2 um
+  EXPECT_DOUBLE_EQ(m.planform->area(), 0.01 * 0.02);
 }
 
 TEST_F(WingModelLoader, StoresSkinNodesCounterClockwise) {
@@ -143,14 +148,15 @@ TEST_F(WingModelLoader, ReadsSectionConstantsAndProfiles) {
         "[beam.vein]\nmaterial = \"cuticle\"\nvein_type = 1\narea_m2 = 1.225e-8\npolar_moment_m4 = 8.625e-17\n"
         "[skin.membrane]\nmaterial = \"cuticle\"\nprofile_span_fraction = [0.0, 0.5, 1.0]\n"
         "profile_thickness_m = [20e-6, 40e-6, 10e-6]\n");
-  append("model.toml", "corrugation_bending_factor = 300\n");
+  append("model.toml", "out_of_plane_stiffness_factor = 300\nskin = \"plate\"\n");
   const WingModel m = load();
   EXPECT_EQ(m.beam_sections[0].vein_type, 1);
   EXPECT_EQ(m.beam_sections[0].area, 1.225e-8);
   EXPECT_EQ(m.beam_sections[0].I_bend, 0.5 * 8.625e-17);  // round section: half the polar moment
-  EXPECT_EQ(m.corrugation_bending_factor, 300.0);
+  EXPECT_EQ(m.out_of_plane_stiffness_factor, 300.0);
+  EXPECT_EQ(m.skin, SkinModel::Plate);
   const SkinSection& s = m.skin_sections[0];
-  const double span = m.planform.span();
+  const double span = m.span();
   EXPECT_DOUBLE_EQ(s.thickness(0.25 * span, span), 30e-6);
   EXPECT_DOUBLE_EQ(s.thickness(0.75 * span, span), 25e-6);
   EXPECT_EQ(s.thickness_root, 20e-6);
@@ -168,8 +174,8 @@ TEST_F(WingModelLoader, MissingNamedFile) {
 }
 
 TEST_F(WingModelLoader, MissingKey) {
-  replace_line("model.toml", 6, "");
-  expect_error("model.toml", 1, "outline: missing");
+  replace_line("model.toml", 2, "");
+  expect_error("model.toml", 1, "nodes: missing");
 }
 
 TEST_F(WingModelLoader, TomlSyntaxError) {
@@ -338,18 +344,134 @@ TEST_F(WingModelLoader, NodeUsedByNoElement) {
   expect_error("nodes.csv", 6, "node 5 is used by no element");
 }
 
-TEST_F(WingModelLoader, FreeNodeOnNoVein) {
-  write("elements.csv", "id,shape,n1,n2,n3,n4,section\n1,beam,2,4,,,vein\n4,quad,1,2,4,3,membrane\n");
-  expect_error("nodes.csv", 4, "free node 3 lies on no vein (beam element)");
-}
-
-TEST_F(WingModelLoader, VeinIslandDetachedFromTheRoot) {
-  write("elements.csv", "id,shape,n1,n2,n3,n4,section\n1,beam,3,4,,,vein\n4,quad,1,2,4,3,membrane\n");
-  expect_error("elements.csv", 2, "beam 1 belongs to a vein network that reaches no clamped node");
-}
-
 TEST_F(WingModelLoader, SkinWithoutThickness) {
   write("sections.toml", "[beam.vein]\nmaterial = \"cuticle\"\nvein_type = 2\ninner_radius_m = 60e-6\n"
                          "outer_radius_m = 70e-6\n\n[skin.membrane]\nmaterial = \"cuticle\"\n");
   expect_error("sections.toml", 7, "[skin.membrane] thickness_root_m: missing: give either thickness_root_m");
+}
+
+// Phase 2 of issue 15: what the model says of its stiffness (the wing-wide factor under its new name,
+// the skin, zones, root springs), an optional outline, and models the membrane cannot hold.
+
+TEST_F(WingModelLoader, TheOldFactorNameIsAnErrorNamingTheNewOne) {
+  append("model.toml", "corrugation_bending_factor = 300\n");  // line 7
+  expect_error("model.toml", 7, "corrugation_bending_factor: renamed out_of_plane_stiffness_factor");
+}
+
+TEST_F(WingModelLoader, BadSkin) {
+  append("model.toml", "skin = \"shell\"\n");  // line 7
+  expect_error("model.toml", 7, "skin: expected one of 'membrane', 'plate', got \"shell\"");
+}
+
+// Without an outline the model is a bare structure: no planform, the span the nodes' largest y.
+TEST_F(WingModelLoader, OutlineIsOptional) {
+  replace_line("model.toml", 6, "");
+  fs::remove(dir_ / "outline.csv");
+  const WingModel m = load();
+  EXPECT_FALSE(m.planform.has_value());
+  EXPECT_TRUE(m.files.outline.empty());
+  EXPECT_EQ(m.span(), 0.02);
+}
+
+TEST_F(WingModelLoader, ReadsRootSprings) {
+  write("nodes.csv", "id,x_m,y_m,clamped,root_spring_N_m_per_rad\n1,0.0,0.0,1,0.025\n2,0.01,0.0,1,\n"
+                     "3,0.0,0.02,0,\n4,0.01,0.02,0,\n");
+  const WingModel m = load();
+  EXPECT_EQ(m.nodes[0].root_spring, 0.025);
+  EXPECT_FALSE(m.nodes[1].root_spring.has_value());  // empty: rigid
+}
+
+TEST_F(WingModelLoader, RootSpringOnAFreeNode) {
+  write("nodes.csv", "id,x_m,y_m,clamped,root_spring_N_m_per_rad\n1,0.0,0.0,1,\n2,0.01,0.0,1,\n3,0.0,0.02,0,0.1\n"
+                     "4,0.01,0.02,0,\n");
+  expect_error("nodes.csv", 4, "column 'root_spring_N_m_per_rad': a root spring holds a clamped node, node 3 is free");
+}
+
+TEST_F(WingModelLoader, NonPositiveRootSpring) {
+  write("nodes.csv", "id,x_m,y_m,clamped,root_spring_N_m_per_rad\n1,0.0,0.0,1,0\n2,0.01,0.0,1,\n3,0.0,0.02,0,\n"
+                     "4,0.01,0.02,0,\n");
+  expect_error("nodes.csv", 2, "column 'root_spring_N_m_per_rad': expected a positive stiffness (N m/rad), got 0");
+}
+
+// [zones.<name>] tables: each names its elements; the factors it sets are its own, the others unset.
+// toml++ keeps tables by name, so the zones come in the order of their names.
+TEST_F(WingModelLoader, ReadsStiffnessZones) {
+  append("model.toml", "[zones.veins]\nelements = [1, 2, 3]\nbeam_bending_factor = 120\nbeam_torsion_factor = 80\n"
+                       "[zones.skin]\nelements = [4]\nplate_bending_factor = 5\n");
+  const WingModel m = load();
+  ASSERT_EQ(m.stiffness_zones.size(), 2u);
+  const StiffnessZone& skin = m.stiffness_zones[0];
+  const StiffnessZone& veins = m.stiffness_zones[1];
+  EXPECT_EQ(skin.name, "skin");
+  EXPECT_EQ(veins.name, "veins");
+  EXPECT_EQ(veins.factor(StiffnessTerm::BeamBending), 120.0);
+  EXPECT_EQ(veins.factor(StiffnessTerm::BeamTorsion), 80.0);
+  EXPECT_FALSE(veins.factor(StiffnessTerm::PlateBending).has_value());
+  EXPECT_EQ(skin.factor(StiffnessTerm::PlateBending), 5.0);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(m.elements[k].zone, 1);
+  EXPECT_EQ(m.elements[3].zone, 0);
+}
+
+TEST_F(WingModelLoader, ZoneNamingAnUnknownElement) {
+  append("model.toml", "[zones.tip]\nelements = [3, 99]\n");  // lines 7-8
+  expect_error("model.toml", 8, "[zones.tip] elements: no element has id 99");
+}
+
+TEST_F(WingModelLoader, OverlappingZones) {
+  append("model.toml", "[zones.a]\nelements = [1, 2]\n[zones.b]\nelements = [2, 3]\n");  // b: lines 9-10
+  expect_error("model.toml", 10, "[zones.b] elements: element 2 is already in zone 'a' (zones may not overlap)");
+}
+
+TEST_F(WingModelLoader, NonPositiveZoneFactor) {
+  append("model.toml", "[zones.a]\nelements = [1]\nbeam_torsion_factor = -3\n");  // line 9
+  expect_error("model.toml", 9, "[zones.a] beam_torsion_factor: expected a positive number (a factor), got -3");
+}
+
+TEST_F(WingModelLoader, ZoneWithoutElements) {
+  append("model.toml", "[zones.a]\nelements = []\n");
+  expect_error("model.toml", 8, "[zones.a] elements: expected at least one element id");
+  append("model.toml", "[zones.a]\nelements = [1.5]\n");
+  expect_error("model.toml", 8, "[zones.a] elements: expected element ids (integers), got 1.5");
+}
+
+TEST_F(WingModelLoader, ZoneNameForTheCommandLine) {
+  append("model.toml", "[zones.\"leading edge\"]\nelements = [1]\n");
+  expect_error("model.toml", 7, "leading edge: a zone name is letters, digits, '_' and '-'");
+}
+
+TEST_F(WingModelLoader, UnknownZoneKey) {
+  append("model.toml", "[zones.a]\nelements = [1]\nbending_factor = 2\n");
+  expect_error("model.toml", 9, "[zones.a] unknown key 'bending_factor'");
+}
+
+// A free node on no vein is a model the plate skin holds: the loader takes it; an analysis with the
+// membrane skin stops naming the node's line, one with the plate skin runs.
+TEST_F(WingModelLoader, FreeNodeOnNoVeinNeedsThePlateSkin) {
+  write("elements.csv", "id,shape,n1,n2,n3,n4,section\n1,beam,2,4,,,vein\n4,quad,1,2,4,3,membrane\n");
+  const WingModel m = load();
+  StructureOptions membrane;
+  const std::string error = test::input_error_of([&] { modal_analysis(assemble_fe_model(m, membrane), {.modes = 2}); });
+  EXPECT_EQ(error.rfind((dir_ / "nodes.csv").string() + ":4: free node 3 lies on no vein (beam element): the membrane "
+                                                          "skin gives it no out-of-plane stiffness (use the plate skin",
+                        0),
+            0u)
+      << error;
+  StructureOptions plate;
+  plate.skin = SkinModel::Plate;
+  EXPECT_GT(modal_analysis(assemble_fe_model(m, plate), {.modes = 2})[0].frequency_hz, 0.0);
+}
+
+TEST_F(WingModelLoader, VeinIslandNeedsThePlateSkin) {
+  write("elements.csv", "id,shape,n1,n2,n3,n4,section\n1,beam,3,4,,,vein\n4,quad,1,2,4,3,membrane\n");
+  const WingModel m = load();
+  const std::string error =
+      test::input_error_of([&] { modal_analysis(assemble_fe_model(m, StructureOptions{}), {.modes = 2}); });
+  EXPECT_EQ(error.rfind((dir_ / "elements.csv").string() + ":2: beam 1 belongs to a vein network that reaches no "
+                                                             "clamped node",
+                        0),
+            0u)
+      << error;
+  StructureOptions plate;
+  plate.skin = SkinModel::Plate;
+  EXPECT_GT(modal_analysis(assemble_fe_model(m, plate), {.modes = 2})[0].frequency_hz, 0.0);
 }

@@ -100,7 +100,7 @@ TEST(MothModel, LoadsWithTheDocumentedCounts) {
   EXPECT_EQ(leading, 13);  // costa 6, subcosta 4, radius 3
   EXPECT_EQ(tris, 63);
   EXPECT_EQ(quads, 14);
-  EXPECT_EQ(m.corrugation_bending_factor, table2("corrugation_bending_stiffness_factor"));
+  EXPECT_EQ(m.out_of_plane_stiffness_factor, table2("corrugation_bending_stiffness_factor"));
 }
 
 TEST(MothModel, RootChordIsClampedAndFreeNodesAreNot) {
@@ -133,7 +133,7 @@ TEST(MothModel, SkinTilesTheWingWithoutGapsOrOverlaps) {
   const double enclosed = std::abs(polygon_area(outline));
   EXPECT_NEAR(skin_area, enclosed, 1e-12 * enclosed);
   // ... and no two skin elements overlap.
-  const double tol = 1e-9 * m.planform.span();
+  const double tol = 1e-9 * m.span();
   for (std::size_t i = 0; i < m.elements.size(); ++i)
     for (std::size_t j = i + 1; j < m.elements.size(); ++j)
       if (!m.elements[i].is_beam() && !m.elements[j].is_beam()) {
@@ -141,7 +141,7 @@ TEST(MothModel, SkinTilesTheWingWithoutGapsOrOverlaps) {
             << "elements " << m.elements[i].id << " and " << m.elements[j].id << " overlap";
       }
   // The aerodynamic outline is that same boundary.
-  EXPECT_NEAR(m.planform.area(), enclosed, 1e-12 * enclosed);
+  EXPECT_NEAR(m.planform->area(), enclosed, 1e-12 * enclosed);
 }
 
 TEST(MothModel, VeinsRunAlongSkinEdges) {
@@ -204,7 +204,7 @@ TEST(MothModel, LeadingEdgeVeinsRunFromRootToTip) {
 }
 
 TEST(MothModel, OutlineMatchesTable2AreaAndRadius) {
-  const Planform& p = moth().planform;
+  const Planform& p = *moth().planform;
   // Wing radius r_w = y of the tip node 6 (0.0561941 m) vs Table 2's 5.619e-2 m: 7e-5 apart (rounding).
   EXPECT_LT(relative_error(p.span(), table2("wing_radius")), 1e-4);
   // Area through the margin nodes: 9.8774e-4 m^2 vs Table 2's S = 9.828e-4 m^2, +0.50 %.
@@ -212,7 +212,7 @@ TEST(MothModel, OutlineMatchesTable2AreaAndRadius) {
 }
 
 TEST(MothModel, LatticeOnTheMothPlanform) {
-  const Planform& p = moth().planform;
+  const Planform& p = *moth().planform;
   for (Spacing s : {Spacing::Uniform, Spacing::Cosine}) {
     for (int n : {6, 12, 24, 48}) {
       const Lattice lat = make_lattice(p, {n, 2 * n, s, s});

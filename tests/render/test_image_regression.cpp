@@ -48,7 +48,7 @@ TEST_F(ImageRegression, Primitives) {
 // `flapsim figure mesh` at 640 x 360: the built-in moth with the default 8 x 16 lattice.
 TEST_F(ImageRegression, MeshFigureMoth) {
   const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  const Lattice lattice = make_lattice(model.planform, {8, 16});
+  const Lattice lattice = make_lattice(*model.planform, {8, 16});
   const render::Image image =
       renderer().render(scene::mesh_figure_scene(model, lattice, mass_properties(model).mass));
   EXPECT_TRUE(matches_capture(image, "mesh_figure_moth", renderer().context().description()));
@@ -73,7 +73,7 @@ TEST_F(ImageRegression, ModesFigureMoth) {
 TEST_F(ImageRegression, ModeAnimationFrame) {
   const FeModel model = assemble_fe_model(load_wing_model(asset_path("moth/model.toml")), StructureOptions{});
   const std::vector<Mode> modes = modal_analysis(model, {.modes = 1});
-  const double exaggeration = 0.25 * model.wing.planform.span();
+  const double exaggeration = 0.25 * model.wing.span();
   const render::Image image = renderer().render(scene::mode_scene(model, modes[0], exaggeration, 2.0 * std::numbers::pi / 3));
   EXPECT_TRUE(matches_capture(image, "mode_animation_frame", renderer().context().description()));
 }

@@ -12,7 +12,7 @@ StructureOptions parse_structure_section(const TomlSection& section, const std::
   else if (section.has("model"))
     o.model = resolve_input_path(section, "model", case_dir);
   o.dofs = section.choice_or("dofs", kDofSetNames, o.dofs);
-  o.skin = section.choice_or("skin", kSkinModelNames, o.skin);
+  o.skin = section.optional_choice("skin", kSkinModelNames);
   o.stiffness_factor = section.optional_positive("stiffness_factor", "a factor");
   o.modes = static_cast<int>(section.optional_at_least("modes", 1).value_or(o.modes));
   section.reject_unknown_keys();

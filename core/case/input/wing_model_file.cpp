@@ -4,16 +4,18 @@
 #include <cmath>
 #include <map>
 
+#include "core/case/input/stiffness_zones_section.hpp"
 #include "core/case/input/toml_section.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/units.hpp"
 #include "core/io/csv_table.hpp"
-#include "core/model/vein_network.hpp"
 
 namespace flapsim {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr const char* kRootSpringColumn = "root_spring_N_m_per_rad";
 
 template <class T>
 int index_by_name(const std::vector<T>& items, const std::string& name) {
@@ -179,6 +181,18 @@ void read_nodes(const fs::path& path, WingModel& model) {
     n.xy = Vec2(t.number(r, "x_m"), t.number(r, "y_m"));
     if (!parse_flag(t.text(r, "clamped"), n.clamped))
       throw InputError(path.string(), n.source_line, "column 'clamped': expected 0 or 1, got '" + t.text(r, "clamped") + "'");
+    if (t.has_column(kRootSpringColumn) && !t.text(r, kRootSpringColumn).empty()) {
+      const double k = t.number(r, kRootSpringColumn);
+      if (!n.clamped)
+        throw InputError(path.string(), n.source_line, std::string("column '") + kRootSpringColumn +
+                                                           "': a root spring holds a clamped node, node " +
+                                                           std::to_string(n.id) + " is free");
+      if (!(k > 0))
+        throw InputError(path.string(), n.source_line, std::string("column '") + kRootSpringColumn +
+                                                           "': expected a positive stiffness (N m/rad), got " +
+                                                           format_number(k));
+      n.root_spring = k;
+    }
     if (t.has_column("note")) n.note = t.text(r, "note");
     model.nodes.push_back(std::move(n));
   }
@@ -284,17 +298,6 @@ void check_usage(const WingModel& model) {
     if (!used[i])
       throw InputError(model.files.nodes.string(), model.nodes[i].source_line,
                        "node " + std::to_string(model.nodes[i].id) + " is used by no element");
-  if (const auto off = free_nodes_off_veins(model); !off.empty()) {
-    const StructNode& n = model.nodes[off.front()];
-    throw InputError(model.files.nodes.string(), n.source_line,
-                     "free node " + std::to_string(n.id) +
-                         " lies on no vein (beam element): the membrane skin gives it no out-of-plane stiffness");
-  }
-  if (const auto detached = beams_detached_from_root(model); !detached.empty()) {
-    const StructElement& e = model.elements[detached.front()];
-    throw InputError(model.files.elements.string(), e.source_line,
-                     "beam " + std::to_string(e.id) + " belongs to a vein network that reaches no clamped node");
-  }
 }
 
 }  // namespace
@@ -306,18 +309,25 @@ WingModel load_wing_model(const fs::path& model_toml) {
   model.source = model_toml;
   model.name = top.string("name");
   const fs::path dir = model_toml.parent_path();
-  model.files = {dir / top.string("nodes"), dir / top.string("elements"),
-                 dir / top.string("sections"), dir / top.string("materials"),
-                 dir / top.string("outline")};
-  model.corrugation_bending_factor = top.optional_positive("corrugation_bending_factor", "-").value_or(1.0);
+  const auto outline = top.optional_string("outline");
+  model.files = {dir / top.string("nodes"), dir / top.string("elements"), dir / top.string("sections"),
+                 dir / top.string("materials"), outline ? dir / *outline : fs::path()};
+  if (top.has("corrugation_bending_factor"))
+    top.fail("corrugation_bending_factor",
+             "renamed out_of_plane_stiffness_factor (it multiplies beam bending EI, beam torsion GJ and plate "
+             "bending D alike; docs/wing-model-format.md)");
+  model.out_of_plane_stiffness_factor = top.optional_positive("out_of_plane_stiffness_factor", "a factor").value_or(1.0);
+  model.skin = top.choice_or("skin", kSkinModelNames, model.skin);
+  const auto zones = top.optional_table("zones");
   top.reject_unknown_keys();
 
   model.materials = read_materials(model.files.materials);
   read_sections(model.files.sections, model.files.materials, model);
   read_nodes(model.files.nodes, model);
   read_elements(model.files.elements, model.files.nodes, model.files.sections, model);
-  model.planform = read_outline(model.files.outline);
+  if (outline) model.planform = read_outline(model.files.outline);
   check_usage(model);
+  if (zones) read_stiffness_zones(*zones, *root["zones"].as_table(), model);
   return model;
 }
 
