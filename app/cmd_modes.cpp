@@ -15,6 +15,7 @@
 #include "core/structure/modal_output.hpp"
 
 namespace flapsim::app {
+
 void register_modes_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "modes", "Natural modes of the wing structure into DIR/modes.csv, DIR/mode_shapes.csv and DIR/modes.png");

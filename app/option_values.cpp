@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 
-
 namespace flapsim::app {
 
 std::vector<std::string> comma_items(const std::string& text) {

@@ -89,18 +89,24 @@ void require_veins_hold_membrane(const WingModel& wing) {
 void require_supported(const FeModel& fe) {
   const std::string where = model_label(fe.wing);
   const std::string singular = "stiffness matrix is singular: ";
+  bool any_support = false;
+  for (int n = 0; n < fe.dofs.node_count(); ++n) any_support = any_support || fe.dofs.supported(n);
+  const auto loose = nodes_not_connected_to_support(fe.wing, fe.dofs);
+  const auto not_connected = [&] {
+    return InputError(where, 0, singular + node_list(fe.wing, loose) + (loose.size() == 1 ? " is" : " are") +
+                                    " not connected to the clamped root by any element");
+  };
+  // Before the rigid motions: on a membrane a vein network off the root moves rigidly, and naming the vein
+  // (and its line in the model's files) says more.
+  if (any_support && !loose.empty()) throw not_connected();
+  if (any_support && fe.options.skin_for(fe.wing) == SkinModel::Membrane) require_veins_hold_membrane(fe.wing);
   if (const auto free = free_rigid_motions(fe); !free.empty()) {
     std::vector<std::string> motions;
     for (RigidMotion motion : free) motions.push_back(rigid_motion_name(motion));
-    bool any_support = false;
-    for (int n = 0; n < fe.dofs.node_count(); ++n) any_support = any_support || fe.dofs.supported(n);
     throw InputError(where, 0, singular + "the model can " + join(motions, " and ") +
                                    (any_support ? "" : " (no clamped node?)"));
   }
-  if (const auto loose = nodes_not_connected_to_support(fe.wing, fe.dofs); !loose.empty())
-    throw InputError(where, 0, singular + node_list(fe.wing, loose) + (loose.size() == 1 ? " is" : " are") +
-                                   " not connected to the clamped root by any element");
-  if (fe.options.skin_for(fe.wing) == SkinModel::Membrane) require_veins_hold_membrane(fe.wing);
+  if (!loose.empty()) throw not_connected();
   if (const std::string reason = unstiffened_freedoms(fe); !reason.empty())
     throw InputError(where, 0, singular + reason);
 }

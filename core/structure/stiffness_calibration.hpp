@@ -56,7 +56,7 @@ struct CalibrationSettings {
   // takes those closest to the start (Tikhonov regularisation, for more parameters than targets); 0: off.
   double prior_weight = 0.0;
   // Called with each accepted step (progress lines); it may throw to stop the fit (Interrupted).
-  std::function<void(const CalibrationIterate&)> on_step;
+  std::function<void(const CalibrationIterate&)> on_step = nullptr;
 };
 
 enum class CalibrationStatus {

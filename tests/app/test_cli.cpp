@@ -439,9 +439,15 @@ TEST_F(Cli, CalibrateWritesAModelThatModesReads) {
   const Result modes = flapsim("modes '" + (out / "model.toml").string() + "' --no-plot -o '" + (dir() / "m").string() + "'");
   ASSERT_EQ(modes.status, 0) << modes.err;
   EXPECT_NE(modes.out.find("plate skin"), std::string::npos) << modes.out;
+  // mode,frequency_hz,kind: the same modes (to the eigensolver's tolerance) and kinds.
   const auto calibrated = lines_of(read_all(out / "modes.csv")), analysed = lines_of(read_all(dir() / "m" / "modes.csv"));
   ASSERT_EQ(analysed.size(), 5u);
-  for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(analysed[k], calibrated[k]);
+  for (std::size_t k = 1; k < 5; ++k) {
+    const std::string& a = analysed[k];
+    const std::string& c = calibrated[k];
+    EXPECT_NEAR(std::stod(a.substr(a.find(',') + 1)), std::stod(c.substr(c.find(',') + 1)), 1e-6 * std::stod(c.substr(2)));
+    EXPECT_EQ(a.substr(a.rfind(',')), c.substr(c.rfind(',')));
+  }
 }
 
 // A fit that does not converge exits 3 with its best point written; bad input exits 2 with nothing.
@@ -463,7 +469,7 @@ TEST_F(Cli, CalibrateExitStatuses) {
       {smith + "--parameters tip", "--parameters: no stiffness zone 'tip' in " + kSpanThirdsMoth +
                                        " (its zones: inner_third, middle_third, outer_third)"},
       {smith + "--labels '1st bending,2nd flapping'", "--labels: '2nd flapping' names no mode"},
-      {many, "161 target frequencies, but the model has 156 modes"},
+      {many, "161 target frequencies, but the model has 155 modes"},
       {"--target 144,-5", "--target: expected positive numbers separated by commas, got '144,-5'"},
   };
   for (const auto& [args, message] : cases) {

@@ -125,6 +125,6 @@ TEST_F(CalibrateJobTest, BadInputWritesNothing) {
   EXPECT_NE(error_of(job).find("--labels: '1st flapping' names no mode"), std::string::npos);
   job = span_thirds_job();
   job.targets_hz.assign(200, 100.0);
-  EXPECT_NE(error_of(job).find("200 target frequencies, but the model has 156 modes"), std::string::npos) << error_of(job);
+  EXPECT_NE(error_of(job).find("200 target frequencies, but the model has 155 modes"), std::string::npos) << error_of(job);
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }

@@ -32,6 +32,14 @@ const std::map<std::string, std::string> kStrip = {
     {"outline.csv", "x_m,y_m\n0,0\n0.01,0\n0.01,0.02\n0,0.02\n"},
 };
 
+ModesJob job_of(const std::string& input, const fs::path& output_dir, std::optional<int> modes) {
+  ModesJob job;
+  job.input = input;
+  job.output_dir = output_dir;
+  job.modes = modes;
+  return job;
+}
+
 class ModesJobTest : public ::testing::Test {
  protected:
   ModesJobTest() {
@@ -63,7 +71,7 @@ class ModesJobTest : public ::testing::Test {
 // hold one row per mode and one per node and mode, shapes scaled to max |w| = 1, the same frequencies as
 // a direct modal analysis.
 TEST_F(ModesJobTest, WritesModesAndShapes) {
-  const ModesJob job{(dir_ / "strip" / "model.toml").string(), dir_ / "out", 3};
+  const ModesJob job = job_of((dir_ / "strip" / "model.toml").string(), dir_ / "out", 3);
   const ModesResult result = run_modes_job(job);
   const auto direct = modal_analysis(result.model, {.modes = 3});
   const CsvTable modes = CsvTable::read((dir_ / "out" / "modes.csv").string());
@@ -91,30 +99,31 @@ TEST_F(ModesJobTest, CaseFileStructureSection) {
   const fs::path case_file = write("case.toml",
                                    "name = \"c\"\n[structure]\nmodel = \"strip/model.toml\"\nskin = \"plate\"\n"
                                    "dofs = \"full\"\nstiffness_factor = 2\nmodes = 5\n");
-  const StructureOptions o = modes_job_options({case_file.string(), dir_ / "out", std::nullopt});
+  const StructureOptions o = modes_job_options(job_of(case_file.string(), dir_ / "out", std::nullopt));
   EXPECT_EQ(o.model, dir_ / "strip" / "model.toml");
   EXPECT_EQ(o.skin, SkinModel::Plate);
   EXPECT_EQ(o.dofs, DofSet::Full);
   EXPECT_EQ(o.stiffness_factor, 2.0);
   EXPECT_EQ(o.modes, 5);
-  EXPECT_EQ(modes_job_options({case_file.string(), dir_ / "out", 2}).modes, 2);
-  EXPECT_EQ(modes_job_options({"moth", dir_ / "out", std::nullopt}).model, asset_path("moth/model.toml"));
+  EXPECT_EQ(modes_job_options(job_of(case_file.string(), dir_ / "out", 2)).modes, 2);
+  EXPECT_EQ(modes_job_options(job_of("moth", dir_ / "out", std::nullopt)).model, asset_path("moth/model.toml"));
   const fs::path moth_case = write("moth_case.toml", "[wing]\nplanform = \"moth\"\n");
-  EXPECT_EQ(modes_job_options({moth_case.string(), dir_ / "out", std::nullopt}).model, asset_path("moth/model.toml"));
+  EXPECT_EQ(modes_job_options(job_of(moth_case.string(), dir_ / "out", std::nullopt)).model, asset_path("moth/model.toml"));
 }
 
 // Bad input stops with one line naming the file and the problem, and leaves no output directory: the
-// loader's checks (here a model without a clamped node), the [structure] parser's, and a case without a model.
+// model's checks (here a model without a clamped node), the [structure] parser's, and a case without a model.
 TEST_F(ModesJobTest, BadInputWritesNothing) {
   write("strip/nodes.csv", "id,x_m,y_m,clamped\n1,0,0,0\n2,0.01,0,0\n3,0,0.01,0\n4,0.01,0.01,0\n5,0,0.02,0\n6,0.01,0.02,0\n");
-  EXPECT_EQ(error_of({(dir_ / "strip" / "model.toml").string(), dir_ / "out", 3}),
-            (dir_ / "strip" / "elements.csv").string() +
-                ":2: beam 1 belongs to a vein network that reaches no clamped node");
+  EXPECT_EQ(error_of(job_of((dir_ / "strip" / "model.toml").string(), dir_ / "out", 3)),
+            (dir_ / "strip" / "model.toml").string() +
+                ": stiffness matrix is singular: the model can translate in z, rotate about x and rotate about y "
+                "(no clamped node?)");
   const fs::path bad = write("bad.toml", "[structure]\nmodel = \"strip/model.toml\"\nskin = \"shell\"\n");
-  EXPECT_EQ(error_of({bad.string(), dir_ / "out", 3}),
+  EXPECT_EQ(error_of(job_of(bad.string(), dir_ / "out", 3)),
             bad.string() + ":3: [structure] skin: expected one of 'membrane', 'plate', got \"shell\"");
   const fs::path none = write("none.toml", "[wing]\nspan = 1.0\nchord = 0.2\n");
-  EXPECT_EQ(error_of({none.string(), dir_ / "out", 3}),
+  EXPECT_EQ(error_of(job_of(none.string(), dir_ / "out", 3)),
             none.string() + ": no wing model: give [structure] model, or [wing] planform = \"moth\" (or pass a model.toml)");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
@@ -123,7 +132,7 @@ TEST_F(ModesJobTest, BadInputWritesNothing) {
 TEST_F(ModesJobTest, OptionsOverrideTheCase) {
   const fs::path case_file = write("case.toml", "[structure]\nmodel = \"strip/model.toml\"\nskin = \"plate\"\n"
                                                 "stiffness_factor = 2\n");
-  ModesJob job{case_file.string(), dir_ / "out", std::nullopt};
+  ModesJob job = job_of(case_file.string(), dir_ / "out", std::nullopt);
   job.skin = SkinModel::Membrane;
   job.stiffness_factor = 5.0;
   job.dofs = DofSet::Full;
@@ -143,13 +152,13 @@ TEST_F(ModesJobTest, RefinedModelWrittenAndReadBack) {
                            "4,0.01,0.01,0,\n5,0,0.02,0,\n6,0.01,0.02,0,\n");
   std::ofstream(dir_ / "strip" / "model.toml", std::ios::app)
       << "[zones.tip]\nelements = [2, 4, 8]\nbeam_bending_factor = 3.5\nplate_bending_factor = 0.7\n";
-  ModesJob job{(dir_ / "strip" / "model.toml").string(), dir_ / "out", 4};
+  ModesJob job = job_of((dir_ / "strip" / "model.toml").string(), dir_ / "out", 4);
   job.skin = SkinModel::Plate;
   job.stiffness_factor = 1.3;
   job.refine = 3;
   job.model_output = dir_ / "fine";
   const ModesResult refined = run_modes_job(job);
-  const ModesResult read_back = run_modes_job({(dir_ / "fine" / "model.toml").string(), dir_ / "out2", 4});
+  const ModesResult read_back = run_modes_job(job_of((dir_ / "fine" / "model.toml").string(), dir_ / "out2", 4));
   EXPECT_EQ(read_back.model.wing.skin, SkinModel::Plate);
   EXPECT_EQ(read_back.model.wing.out_of_plane_stiffness_factor, 1.3);
   ASSERT_EQ(read_back.model.wing.stiffness_zones.size(), 1u);

@@ -124,8 +124,8 @@ TEST(StructureFeModel, SingularStiffnessIsExplained) {
   WingModel bare = test::plate(2, 2, 0.02, 0.05, 50e-6, 50e-6, kCuticle, false);  // skin, no veins
   for (auto& n : bare.nodes) n.clamped = n.xy.y() == 0.0;
   EXPECT_EQ(test::input_error_of([&] { StaticSolver{assemble_fe_model(bare, paper_membrane)}; }),
-            "plate: stiffness matrix is singular: no stiffness in w at nodes 4, 5, 6, 7, 8, 9 (on no beam, and a "
-            "membrane skin has no out-of-plane stiffness: use skin = \"plate\")");
+            "plate: free nodes 4, 5, 6, 7, 8, 9 lie on no vein (beam element): the membrane skin gives no "
+            "out-of-plane stiffness (use the plate skin: skin = \"plate\" in [structure] or the model, or --skin plate)");
   EXPECT_NO_THROW(StaticSolver{assemble_fe_model(bare, options(DofSet::Paper, SkinModel::Plate))});
 
   EXPECT_EQ(test::input_error_of([&] { modal_analysis(assemble_fe_model(bare, options(DofSet::Paper, SkinModel::Plate)), {.modes = 18}); }),

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <string>
 
+#include "core/io/staged_output.hpp"
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
 
@@ -137,4 +138,21 @@ TEST_F(FigureCommand, ModesAnimateDrawsTheOscillationAndRefusesBadOptions) {
   expect_refused("modes moth -o out --animate 5", "flapsim: error: --animate: mode 5 asked for, but only 4 modes are "
                                                   "computed (raise -n)\n", 0);
   expect_refused("modes moth -o out --animate 1 --size 161x90", "--size: a video needs an even width and height", 0);
+}
+
+// `flapsim modes` draws DIR/modes.png for the model it is given: the calibrated moth (plate skin, its own
+// zone factors) and the shipped one give different pictures of the paper's Fig. 3 size.
+TEST_F(FigureCommand, ModesDrawsThePictureOfTheModelItIsGiven) {
+  const Run calibrated =
+      flapsim("modes '" + flapsim::asset_path("moth/calibrated/model.toml").string() + "' -o calibrated");
+  ASSERT_EQ(calibrated.status, 0) << calibrated.err;
+  EXPECT_NE(calibrated.out.find("wrote calibrated/modes.csv, mode_shapes.csv and modes.png\n"), std::string::npos)
+      << calibrated.out;
+  const Run moth = flapsim("modes moth -o moth");
+  ASSERT_EQ(moth.status, 0) << moth.err;
+  const flapsim::render::Image a = flapsim::test_support::read_png(dir() / "calibrated/modes.png");
+  const flapsim::render::Image b = flapsim::test_support::read_png(dir() / "moth/modes.png");
+  EXPECT_EQ(a.width, 1280);
+  EXPECT_EQ(a.height, 720);
+  EXPECT_NE(a.rgba, b.rgba);
 }
