@@ -1,5 +1,6 @@
 // `flapsim check CASE.toml`: reads and validates a case, builds its geometry and motion, and prints what
-// it describes, without running it. A bad case prints its one-line error and exits 2.
+// it describes and what it will cost (core/case/run_cost.hpp), without running it. A bad case, or one past
+// the memory budget (--max-memory), prints its one-line error and exits 2; a slow one is warned of.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -41,8 +42,8 @@ std::string motion_text(const MotionSpec& m) {
   return "?";
 }
 
-int check(const std::string& case_file) {
-  const CaseRun run(load_case(case_file));  // validates what `run` would, the solver's settings too
+int check(const std::string& case_file, const RunBudget& budget) {
+  const CaseRun run(load_case(case_file), budget);  // validates what `run` would, the solver's settings too
   const CaseSpec& spec = run.spec();
   const CaseModel& model = run.model();
   const auto& w = spec.wing;
@@ -68,6 +69,13 @@ int check(const std::string& case_file) {
   std::printf("time      dt %s s, %d steps, the last at t = %s s", g(t.dt).c_str(), t.steps, g(t_last).c_str());
   if (spec.motion.periodic()) std::printf(" (%s cycles)", g(t_last / spec.motion.period()).c_str());
   std::printf("\n");
+  const RunCost cost = estimate_run_cost(spec);
+  std::printf("cost      about %s of memory (budget %s); on one core about %s for step 0, %s for the last, %s in all%s\n",
+              format_bytes(cost.memory_bytes).c_str(), format_bytes(budget.max_memory_bytes).c_str(),
+              about_seconds(cost.first_step_s).c_str(), about_seconds(cost.last_step_s).c_str(),
+              about_seconds(cost.total_s).c_str(),
+              spec.coupling.condition == WingCondition::Free ? " (a free wing: per iteration)" : "");
+  if (const auto warning = slow_step_warning(spec, cost, budget)) std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
   if (const auto& st = spec.structure)
     std::printf("structure %s, %s dofs, %s skin, %d modes\n", st->model_or_moth().string().c_str(),
                 name_of(kDofSetNames, st->dofs), name_of(kSkinModelNames, st->skin),
@@ -87,11 +95,25 @@ int check(const std::string& case_file) {
 
 }  // namespace
 
+void add_max_memory_option(CLI::App& cmd, RunBudget& budget) {
+  cmd.add_option_function<std::string>(
+         "--max-memory",
+         [&budget](const std::string& text) {
+           const auto bytes = parse_byte_size(text);
+           if (!bytes) throw CLI::ValidationError("--max-memory", "expected a size such as 8G, 512M or 1000000, got '" + text + "'");
+           budget.max_memory_bytes = *bytes;
+         },
+         "Refuse a case estimated to need more memory than this (default 8G)")
+      ->type_name("SIZE");
+}
+
 void register_check_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check", "Validate a case file and print what it describes, without running it");
   static std::string case_file;
+  static RunBudget budget;
   cmd->add_option("case", case_file, "The case file (CASE.toml)")->required();
-  cmd->callback([&action] { action = [] { return check(case_file); }; });
+  add_max_memory_option(*cmd, budget);
+  cmd->callback([&action] { action = [] { return check(case_file, budget); }; });
 }
 
 }  // namespace flapsim::app

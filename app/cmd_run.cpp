@@ -28,6 +28,7 @@ struct RunArgs {
   bool vtk = false;     // convert snapshots.bin into vtk/ after the run
   bool plot = true;     // wing_beat.png for a root-angle motion
   int fault_step = -1;
+  RunBudget budget;     // --max-memory
 };
 
 int run(const RunArgs& args) {
@@ -35,7 +36,9 @@ int run(const RunArgs& args) {
     throw InputError("--vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off");
   CaseSpec spec = load_case(args.case_file);
   if (args.steps > 0) spec.time.steps = args.steps;
-  CaseRun case_run(std::move(spec));  // everything validated here, before any output exists
+  CaseRun case_run(std::move(spec), args.budget);  // everything validated here, before any output exists
+  if (const auto warning = slow_step_warning(case_run.spec(), estimate_run_cost(case_run.spec()), args.budget))
+    std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
   if (args.threads > 0) omp_set_num_threads(args.threads);
 
   const std::string dir = args.out_dir.empty() ? "out/" + case_run.spec().name : args.out_dir;
@@ -87,6 +90,7 @@ void register_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--steps", args.steps, "Run this many steps instead of the case's")->check(CLI::PositiveNumber);
   cmd->add_flag("!--no-snapshots", args.snapshots, "Do not write snapshots.bin");
   cmd->add_flag("!--no-plot", args.plot, "Do not draw wing_beat.png (root-angle motions)");
+  add_max_memory_option(*cmd, args.budget);
   cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
   cmd->add_option("--fault-step", args.fault_step)->group("");

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/case/run_cost.hpp"
+
 namespace flapsim::app {
 
 using Action = std::function<int()>;
@@ -22,6 +24,9 @@ inline constexpr int kExitUnavailable = 4;     // a capability this build or mac
 struct Unavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// `--max-memory SIZE` (8G, 512M, bytes) into budget.max_memory_bytes, for check and run (app/cmd_check.cpp).
+void add_max_memory_option(CLI::App& cmd, RunBudget& budget);
 
 void register_main_job(CLI::App& app, Action& action);  // `flapsim` with no subcommand
 void register_figure_command(CLI::App& app, Action& action);

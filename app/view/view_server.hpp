@@ -1,21 +1,26 @@
-// The HTTP side of `flapsim view`: a cpp-httplib server on 127.0.0.1 that serves the page (app/view/page/,
-// compiled in: nothing else is ever served), the latest frame by long poll, the session's status, and
-// takes input events. Every request needs the session's token (403 and an empty body
-// otherwise); a malformed or oversized request gets 400 and leaves the session alone.
+// The HTTP side of `flapsim view`: a server on 127.0.0.1 that serves the page (app/view/page/, compiled in:
+// nothing else is ever served), the latest frame by long poll, the session's status, and takes input
+// events. Every request needs the session's token (403 and an empty body otherwise); a malformed or
+// oversized request gets 400 and leaves the session alone.
+//
+// No client can stall it (docs/view.md, "The page and the server"): one thread reads every connection
+// without blocking until its request, head and body, is complete, within one deadline for the whole
+// request; only then, and only with the token, does a worker take it (cpp-httplib parses and answers it).
+// A slow or silent client holds a slot of the reader, never a worker; a client's long polls beyond a few
+// are answered at once, so /status always finds a worker.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "app/view/input_event.hpp"
-
-namespace httplib {
-class Server;
-}
 
 namespace flapsim::view {
 
@@ -45,6 +50,15 @@ std::string random_token();
 struct ServerLimits {
   std::size_t max_body_bytes = 64 * 1024;
   std::size_t max_events = 1024;  // per request
+  std::size_t max_head_bytes = 8 * 1024;
+  // From a connection's accept (or the end of its last answer, kept alive) to its whole request received;
+  // past it the connection is closed, with 408 if part of a request came.
+  std::chrono::milliseconds request_deadline{2000};
+  std::chrono::milliseconds write_deadline{5000};  // to send one answer
+  std::chrono::milliseconds long_poll{2000};       // GET /frame waits this long for a newer frame
+  int workers = 8;                                 // threads answering complete, authorised requests
+  std::size_t max_connections = 256;               // being read; past it the oldest is closed
+  int long_polls_per_client = 4;                   // waiting at once per remote address; more answer at once
 };
 
 class ViewServer {
@@ -56,11 +70,12 @@ class ViewServer {
 
   int port() const { return port_; }
   std::string url() const;  // http://<host>:<port>/?token=<token>
-  void listen();  // blocks until stop()
+  void listen();  // blocks until stop() (at once if stop() came first)
   void stop();
 
  private:
-  std::unique_ptr<httplib::Server> server_;
+  class Impl;
+  std::unique_ptr<Impl> impl_;
   std::string host_, token_;
   int port_ = 0;
 };

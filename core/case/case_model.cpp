@@ -30,7 +30,7 @@ std::shared_ptr<const Motion> make_motion(const MotionSpec& m, const Planform& p
       std::optional<SpanwiseTwist> twist;
       if (prescribed_twist && m.angles.twist && m.twist_eta.empty()) twist.emplace(m.angles.twist, planform.span());
       if (prescribed_twist && m.angles.twist && !m.twist_eta.empty())
-        twist.emplace(m.angles.twist, planform.span(), m.twist_eta, m.twist_fraction, m.twist_profile_where);
+        twist.emplace(m.angles.twist, planform.span(), m.twist_eta, m.twist_fraction, "[motion.twist_profile]");
       return std::make_shared<RootAngleMotion>(
           RootAngleMotion::Angles{m.angles.psi, m.angles.theta, m.angles.phi}, Vec3::Zero(), std::move(twist));
     }

@@ -31,7 +31,17 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   return c;
 }
 
-CaseRun::CaseRun(CaseSpec spec) : spec_(std::move(spec)), model_(build_case_model(spec_)) {
+namespace {
+
+CaseModel model_within_budget(const CaseSpec& spec, const RunBudget& budget) {
+  require_within_budget(spec, estimate_run_cost(spec), budget);
+  return build_case_model(spec);
+}
+
+}  // namespace
+
+CaseRun::CaseRun(CaseSpec spec, const RunBudget& budget)
+    : spec_(std::move(spec)), model_(model_within_budget(spec_, budget)) {
   try {
     solver_ = std::make_unique<AeroSolver>(aero_config(spec_, model_));
     if (spec_.structure) {

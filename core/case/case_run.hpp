@@ -15,6 +15,7 @@
 #include "core/aero/aero_solver.hpp"
 #include "core/case/case_model.hpp"
 #include "core/case/case_spec.hpp"
+#include "core/case/run_cost.hpp"
 #include "core/coupling/free_wing_coupler.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/output/force_row.hpp"
@@ -49,8 +50,9 @@ struct CaseRunOptions {
 
 class CaseRun {
  public:
-  // Builds the geometry, motion and solver; throws InputError naming the case file.
-  explicit CaseRun(CaseSpec spec);
+  // Builds the geometry, motion and solver; throws InputError naming the case file, before anything is
+  // allocated if the case's estimated memory is past the budget (core/case/run_cost.hpp).
+  explicit CaseRun(CaseSpec spec, const RunBudget& budget = {});
 
   const CaseSpec& spec() const { return spec_; }
   const CaseModel& model() const { return model_; }

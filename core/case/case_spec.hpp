@@ -68,7 +68,6 @@ struct MotionSpec {
   // ([motion.twist_profile] eta, fraction; piecewise linear).
   std::vector<double> twist_eta;       // stations y / semispan, strictly increasing in [0, 1]
   std::vector<double> twist_fraction;  // g at twist_eta
-  std::string twist_profile_where;     // "<file>:<line>: [motion.twist_profile]", for messages
 
   bool periodic() const { return kind != MotionKind::Fixed; }
   double period() const { return 1.0 / frequency_hz; }  // s; periodic kinds only

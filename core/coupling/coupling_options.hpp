@@ -20,6 +20,8 @@ enum class StructuralResponse { QuasiStatic, Dynamic };
 inline constexpr EnumNames<StructuralResponse, 2> kStructuralResponseNames{
     {{"quasi_static", StructuralResponse::QuasiStatic}, {"dynamic", StructuralResponse::Dynamic}}};
 
+inline constexpr int kMaxCouplingIterations = 1000;  // a bound on `max_iterations`
+
 struct CouplingOptions {
   WingCondition condition = WingCondition::Forced;
   SplineOptions spline;

@@ -148,7 +148,9 @@ class PseudoPlate {
 
 Eigen::MatrixXd finite_surface_spline(const std::vector<Vec2>& s, const std::vector<Vec2>& t, const SplineOptions& o) {
   if (!(o.alpha > 0)) throw InputError("[coupling] alpha: expected a positive penalty constant, got " + std::to_string(o.alpha));
-  if (o.grid < 2) throw InputError("[coupling] spline_grid: expected at least 2 elements, got " + std::to_string(o.grid));
+  if (o.grid < 2 || o.grid > kMaxSplineGrid)
+    throw InputError("[coupling] spline_grid: expected 2 to " + std::to_string(kMaxSplineGrid) + " elements, got " +
+                     std::to_string(o.grid));
   Box box = bounding_box(s);
   const double margin = 0.1 * box.size();  // the pseudo-plate extends a little past the outermost nodes
   box.lo -= Vec2(margin, margin);

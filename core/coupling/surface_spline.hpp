@@ -20,14 +20,17 @@ enum class SplineKind {
 inline constexpr EnumNames<SplineKind, 2> kSplineKindNames{
     {{"finite", SplineKind::FiniteSurface}, {"infinite", SplineKind::InfinitePlate}}};
 
+// FSS pseudo-plate elements along the longer side, at most: 4 x 201^2 plate dofs.
+inline constexpr int kMaxSplineGrid = 200;
+
 struct SplineOptions {
   SplineKind kind = SplineKind::FiniteSurface;
   double alpha = 1e5;  // FSS penalty alpha_ps (> 0), against a pseudo-plate of D = 1 on the unit-scaled box
   int grid = 24;       // FSS pseudo-plate elements along the longer side of the points' bounding box
 };
 
-// T (n_targets x n_structural). Throws InputError naming `key` ("[coupling] ...") for alpha <= 0, a grid < 2,
-// fewer than 3 non-collinear structural points, or a target outside the pseudo-structure.
+// T (n_targets x n_structural). Throws InputError naming `key` ("[coupling] ...") for alpha <= 0, a grid outside
+// [2, kMaxSplineGrid], fewer than 3 non-collinear structural points, or a target outside the pseudo-structure.
 Eigen::MatrixXd spline_matrix(const std::vector<Vec2>& structural, const std::vector<Vec2>& targets,
                               const SplineOptions& options);
 

@@ -23,14 +23,16 @@ std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_en
 }
 
 Lattice make_lattice(const Planform& planform, const LatticeSpec& spec) {
-  if (spec.n_chord < 1) throw InputError("[lattice] chordwise", 0, "expected at least 1 panel, got " + std::to_string(spec.n_chord));
-  if (spec.n_span < 1) throw InputError("[lattice] spanwise", 0, "expected at least 1 panel, got " + std::to_string(spec.n_span));
+  for (const auto& [key, n] : {std::pair{"chordwise", spec.n_chord}, std::pair{"spanwise", spec.n_span}})
+    if (n < 1 || n > kMaxPanelsPerSide)
+      throw InputError(std::string("[lattice] ") + key, 0,
+                       "expected 1 to " + std::to_string(kMaxPanelsPerSide) + " panels, got " + std::to_string(n));
   Lattice lat;
   lat.n_chord = spec.n_chord;
   lat.n_span = spec.n_span;
   const auto fc = spacing_fractions(spec.n_chord, spec.chordwise, false);
   const auto fs = spacing_fractions(spec.n_span, spec.spanwise, true);
-  lat.corners.resize((spec.n_chord + 1) * (spec.n_span + 1));
+  lat.corners.resize(static_cast<std::size_t>(spec.n_chord + 1) * (spec.n_span + 1));
   for (int j = 0; j <= spec.n_span; ++j) {
     const double y = planform.span() * fs[j];
     const double xle = planform.leading_edge_x(y), xte = planform.trailing_edge_x(y);

@@ -16,6 +16,10 @@ namespace flapsim {
 enum class Spacing { Uniform, Cosine };
 inline constexpr EnumNames<Spacing, 2> kSpacingNames{{{"uniform", Spacing::Uniform}, {"cosine", Spacing::Cosine}}};
 
+// Panels along one side of a lattice, at most: a bound on what is allocated before a case's cost is
+// estimated (core/case/run_cost.hpp), which then bounds the product.
+inline constexpr int kMaxPanelsPerSide = 1000;
+
 struct LatticeSpec {
   int n_chord = 4;
   int n_span = 8;
@@ -43,7 +47,7 @@ struct Lattice {
 // Fractions in [0, 1] for n steps; the first is 0 and the last 1.
 std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_end_only);
 
-// Throws InputError if n_chord or n_span < 1 or a panel has zero area (within 1e-14 of the planform area).
+// Throws InputError if n_chord or n_span is outside [1, kMaxPanelsPerSide] or a panel has zero area (within 1e-14 of the planform area).
 Lattice make_lattice(const Planform& planform, const LatticeSpec& spec);
 
 // Recomputes ring corners, control points, normals and areas from `corners` (after a deformation).

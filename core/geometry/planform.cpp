@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 
 namespace flapsim {
 namespace {
@@ -34,31 +36,69 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
          (d3 == 0 && on_segment(c, d, a)) || (d4 == 0 && on_segment(c, d, b));
 }
 
+// The first point where the outline, walked in order, turns back along the span anywhere but at the root
+// (y = 0) or the tip (y = span): a station there is crossed more than twice.
+std::optional<std::size_t> first_spanwise_turn(const std::vector<Vec2>& p, double span) {
+  const std::size_t n = p.size();
+  const double tol = 1e-9 * span;
+  auto sign = [&](std::size_t k) {  // of the edge from point k to point k + 1
+    const double dy = p[(k + 1) % n].y() - p[k].y();
+    return dy > 0 ? 1 : dy < 0 ? -1 : 0;
+  };
+  std::size_t last = n;  // the last edge with a spanwise direction
+  for (std::size_t k = n; k-- > 0;)
+    if (sign(k) != 0) {
+      last = k;
+      break;
+    }
+  if (last == n) return std::nullopt;
+  int previous = sign(last);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int s = sign(k);
+    if (s == 0 || s == previous) continue;
+    // The edges turn at point k (after any edges along the chord): a maximum must be the tip, a minimum the root.
+    const bool wrong = previous > 0 ? p[k].y() < span - tol : p[k].y() > tol;
+    if (wrong) return k;
+    previous = s;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-Planform::Planform(std::vector<Vec2> outline, const std::string& source) : outline_(std::move(outline)) {
+Planform::Planform(std::vector<Vec2> outline, const std::string& source, const std::vector<int>& source_lines)
+    : outline_(std::move(outline)) {
   const std::size_t n = outline_.size();
-  if (n < 3) throw InputError(source, 0, "planform outline needs at least 3 points, got " + std::to_string(n));
+  const auto line = [&](std::size_t k) { return k < source_lines.size() ? source_lines[k] : 0; };
+  if (n < 3 || n > kMaxOutlinePoints)
+    throw InputError(source, 0, "planform outline needs 3 to " + std::to_string(kMaxOutlinePoints) + " points, got " +
+                                    std::to_string(n));
   double min_y = std::numeric_limits<double>::infinity();
-  for (const auto& p : outline_) {
-    if (!p.allFinite()) throw InputError(source, 0, "planform outline has a non-finite point");
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& p = outline_[k];
+    if (!p.allFinite()) throw InputError(source, line(k), "planform outline has a non-finite point");
     min_y = std::min(min_y, p.y());
     span_ = std::max(span_, p.y());
   }
   if (span_ <= 0.0) throw InputError(source, 0, "planform outline has no spanwise extent (all y <= 0)");
   if (std::abs(min_y) > 1e-9 * span_)
     throw InputError(source, 0, "planform outline must start at the root, y = 0 (smallest y is " +
-                                    std::to_string(min_y) + ")");
+                                    format_number(min_y) + ")");
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
       const bool adjacent = (b == a + 1) || (a == 0 && b == n - 1);
       if (adjacent) continue;
       if (segments_intersect(outline_[a], outline_[(a + 1) % n], outline_[b], outline_[(b + 1) % n]))
-        throw InputError(source, 0,
+        throw InputError(source, line(b),
                          "planform outline intersects itself (edge " + std::to_string(a + 1) + " crosses edge " +
                              std::to_string(b + 1) + ")");
     }
   }
+  if (const auto k = first_spanwise_turn(outline_, span_))
+    throw InputError(source, line(*k),
+                     "planform outline turns back along the span at point " + std::to_string(*k + 1) + " (" +
+                         format_number(outline_[*k].x()) + ", " + format_number(outline_[*k].y()) +
+                         ") m: every station between root and tip must cross it exactly twice");
   const double area = signed_area(outline_);
   if (std::abs(area) <= 1e-12 * span_ * span_) throw InputError(source, 0, "planform outline has zero area");
   if (area < 0) std::reverse(outline_.begin(), outline_.end());

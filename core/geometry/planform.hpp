@@ -11,11 +11,15 @@
 
 namespace flapsim {
 
+inline constexpr std::size_t kMaxOutlinePoints = 10'000;  // the self-intersection check is quadratic
+
 class Planform {
  public:
-  // Checks the outline: at least 3 points, no self-intersection, root edge on y = 0, all y >= 0.
-  // Throws InputError naming `source` (the file the outline came from, or a description).
-  Planform(std::vector<Vec2> outline, const std::string& source);
+  // Checks the outline: 3 to kMaxOutlinePoints finite points, no self-intersection, root edge on y = 0, all
+  // y >= 0, and every station 0 < y < span crossed exactly twice (no edge doubles back along the span).
+  // Throws InputError naming `source` (the file the outline came from, or a description) and, when
+  // `source_lines` gives each point's line in that file, the line of the point at fault.
+  Planform(std::vector<Vec2> outline, const std::string& source, const std::vector<int>& source_lines = {});
 
   static Planform rectangle(double span, double chord);  // leading edge on x = 0
   // Half ellipse: chord c(y) = root_chord sqrt(1 - (y/span)^2), quarter-chord line straight on x = c0/4.

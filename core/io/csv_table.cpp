@@ -3,10 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/io/input_file.hpp"
 
 namespace flapsim {
 namespace {
@@ -50,13 +50,7 @@ std::vector<std::string> split_fields(const std::string& line, const std::string
 
 }  // namespace
 
-CsvTable CsvTable::read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path);
-}
+CsvTable CsvTable::read(const std::string& path) { return parse(read_input_file(path), path); }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
   CsvTable table;
@@ -78,6 +72,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
       throw InputError(name, line_no,
                        "expected " + std::to_string(table.header_.size()) + " fields as in the header, got " +
                            std::to_string(fields.size()));
+    if (table.rows_.size() == kMaxRows)
+      throw InputError(name, line_no, "more than " + std::to_string(kMaxRows) + " data rows (the most a table may have)");
     table.rows_.push_back({line_no, std::move(fields)});
   }
   if (table.header_.empty()) throw InputError(name, 0, "no header row");
@@ -115,14 +111,15 @@ double CsvTable::number(std::size_t row, const std::string& column) const {
   return value;
 }
 
-long CsvTable::integer(std::size_t row, const std::string& column) const {
+int CsvTable::integer(std::size_t row, const std::string& column, int minimum, int maximum) const {
   const std::string& v = text(row, column);
   char* end = nullptr;
   errno = 0;
-  const long value = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno == ERANGE)
-    throw InputError(name_, line(row), "column '" + column + "': expected an integer, got '" + v + "'");
-  return value;
+  const long long value = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE || value < minimum || value > maximum)
+    throw InputError(name_, line(row), "column '" + column + "': expected an integer in [" + std::to_string(minimum) +
+                                           ", " + std::to_string(maximum) + "], got '" + v + "'");
+  return static_cast<int>(value);
 }
 
 }  // namespace flapsim

@@ -2,6 +2,7 @@
 // double-quoted fields. Every value read names its file, line and column when it is not what was expected.
 #pragma once
 
+#include <climits>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,10 @@ namespace flapsim {
 
 class CsvTable {
  public:
-  // Reads `path`; throws InputError if it cannot be opened, has no header, or a row has the wrong
-  // number of fields.
+  static constexpr std::size_t kMaxRows = 1'000'000;  // data rows of one table (docs/case-format.md, Limits)
+
+  // Reads `path` (core/io/input_file.hpp); throws InputError if it cannot be read, has no header, has more
+  // than kMaxRows data rows, or a row has the wrong number of fields.
   static CsvTable read(const std::string& path);
   // Parses CSV text as if it came from a file called `name` (for tests and in-memory data).
   static CsvTable parse(const std::string& text, const std::string& name);
@@ -23,7 +26,7 @@ class CsvTable {
   // Typed access; throws InputError "<file>:<line>: column '<c>': expected ..., got '<v>'".
   const std::string& text(std::size_t row, const std::string& column) const;
   double number(std::size_t row, const std::string& column) const;  // finite real number
-  long integer(std::size_t row, const std::string& column) const;
+  int integer(std::size_t row, const std::string& column, int minimum = INT_MIN, int maximum = INT_MAX) const;
   // Throws InputError at the header line unless every column is present.
   void require_columns(const std::vector<std::string>& columns) const;
 

@@ -7,6 +7,22 @@
 
 namespace flapsim {
 
+std::optional<TwistProfileProblem> twist_profile_problem(const std::vector<double>& eta,
+                                                         const std::vector<double>& fraction) {
+  if (eta.size() < 2)
+    return TwistProfileProblem{"eta", "expected at least 2 stations (root to tip), got " + std::to_string(eta.size())};
+  if (fraction.size() != eta.size())
+    return TwistProfileProblem{"fraction", "expected " + std::to_string(eta.size()) + " fractions (one per station), got " +
+                                               std::to_string(fraction.size())};
+  for (std::size_t k = 0; k < eta.size(); ++k) {
+    const std::string entry = " (entry " + std::to_string(k + 1) + ")";
+    if (!(eta[k] >= 0 && eta[k] <= 1)) return TwistProfileProblem{"eta", "expected stations in [0, 1]" + entry};
+    if (k > 0 && !(eta[k] > eta[k - 1])) return TwistProfileProblem{"eta", "expected strictly increasing stations" + entry};
+    if (!std::isfinite(fraction[k])) return TwistProfileProblem{"fraction", "expected finite fractions" + entry};
+  }
+  return std::nullopt;
+}
+
 SpanwiseTwist::SpanwiseTwist(std::shared_ptr<const PeriodicSignal> tip_twist, double span)
     : tip_twist_(std::move(tip_twist)), span_(span) {
   if (!tip_twist_) throw InputError("twist", 0, "missing tip twist signal");
@@ -16,15 +32,8 @@ SpanwiseTwist::SpanwiseTwist(std::shared_ptr<const PeriodicSignal> tip_twist, do
 SpanwiseTwist::SpanwiseTwist(std::shared_ptr<const PeriodicSignal> tip_twist, double span, std::vector<double> eta,
                              std::vector<double> fraction, const std::string& source)
     : SpanwiseTwist(std::move(tip_twist), span) {
-  if (eta.size() < 2 || eta.size() != fraction.size())
-    throw InputError(source, 0, "twist distribution needs at least two (eta, fraction) pairs of equal length");
-  for (std::size_t k = 0; k < eta.size(); ++k) {
-    if (!(eta[k] >= 0 && eta[k] <= 1) || !std::isfinite(fraction[k]))
-      throw InputError(source, 0, "twist distribution: eta must lie in [0, 1] and fractions be finite (entry " +
-                                      std::to_string(k + 1) + ")");
-    if (k > 0 && !(eta[k] > eta[k - 1]))
-      throw InputError(source, 0, "twist distribution: eta must increase strictly (entry " + std::to_string(k + 1) + ")");
-  }
+  if (const auto problem = twist_profile_problem(eta, fraction))
+    throw InputError(source, 0, std::string(problem->key) + ": " + problem->what);
   eta_ = std::move(eta);
   fraction_ = std::move(fraction);
 }

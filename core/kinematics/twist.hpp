@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,12 +15,21 @@
 
 namespace flapsim {
 
+// What is wrong with a tabulated twist profile, if anything: the key ("eta" or "fraction") and the problem.
+// A profile needs at least two stations eta, strictly increasing in [0, 1], and one finite fraction each.
+struct TwistProfileProblem {
+  const char* key;
+  std::string what;
+};
+std::optional<TwistProfileProblem> twist_profile_problem(const std::vector<double>& eta,
+                                                         const std::vector<double>& fraction);
+
 class SpanwiseTwist {
  public:
   // Linear: g(eta) = eta.
   SpanwiseTwist(std::shared_ptr<const PeriodicSignal> tip_twist, double span);
   // Tabulated: g through (eta[k], fraction[k]), piecewise linear, held constant outside [eta.front(),
-  // eta.back()]. eta strictly increasing in [0, 1], at least two entries. Throws InputError naming `source`.
+  // eta.back()]. Throws InputError naming `source` for a twist_profile_problem().
   SpanwiseTwist(std::shared_ptr<const PeriodicSignal> tip_twist, double span, std::vector<double> eta,
                 std::vector<double> fraction, const std::string& source);
 

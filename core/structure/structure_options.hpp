@@ -20,6 +20,8 @@ enum class SkinModel {
 };
 inline constexpr EnumNames<SkinModel, 2> kSkinModelNames{{{"membrane", SkinModel::Membrane}, {"plate", SkinModel::Plate}}};
 
+inline constexpr int kMaxModes = 100;  // a bound on `modes`
+
 struct StructureOptions {
   std::filesystem::path model;  // the model.toml; empty means the shipped moth (assets/moth/model.toml)
   DofSet dofs = DofSet::Paper;

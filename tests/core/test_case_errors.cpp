@@ -46,6 +46,9 @@ std::string error_of(const std::string& text) {
   return input_error([&] { parse_case(text, "/cases/bad.toml"); });
 }
 
+// kGood with a structure and the given [coupling] keys.
+std::string coupled(const std::string& keys) { return kGood + "[structure]\nmodel = \"moth\"\n[coupling]\n" + keys + "\n"; }
+
 TEST(CaseErrors, TheGoodCaseParses) { EXPECT_NO_THROW(parse_case(kGood, "/cases/good.toml")); }
 
 TEST(CaseErrors, UnknownKeySuggestsTheNearestValidOne) {
@@ -94,23 +97,80 @@ TEST(CaseErrors, WrongType) {
             "/cases/bad.toml:2: flow: expected a table, got the integer 3");
 }
 
-TEST(CaseErrors, NonPositiveValues) {
+TEST(CaseErrors, ValuesOutsideTheirRange) {
   EXPECT_EQ(error_of(with("speed = 3.36", "speed = -1")),
-            "/cases/bad.toml:3: [flow] speed: expected a positive number (m/s), got -1");
+            "/cases/bad.toml:3: [flow] speed: expected a number in [1e-06, 10000] (m/s), got -1");
   EXPECT_EQ(error_of(with("density = 1.225", "density = 0")),
-            "/cases/bad.toml:4: [flow] density: expected a positive number (kg/m^3), got 0");
+            "/cases/bad.toml:4: [flow] density: expected a number in [1e-06, 10000] (kg/m^3), got 0");
   EXPECT_EQ(error_of(with("dt = 9.127e-4", "dt = 0.0")),
-            "/cases/bad.toml:17: [time] dt: expected a positive number (s), got 0");
+            "/cases/bad.toml:17: [time] dt: expected a number in [1e-09, 1e+06] (s), got 0");
   EXPECT_EQ(error_of(with("steps = 149", "steps = 0")),
-            "/cases/bad.toml:18: [time] steps: expected an integer >= 1, got 0");
+            "/cases/bad.toml:18: [time] steps: expected an integer in [1, 10000000], got 0");
   EXPECT_EQ(error_of(with("chordwise = 6", "chordwise = 0")),
-            "/cases/bad.toml:10: [lattice] chordwise: expected an integer >= 1, got 0");
+            "/cases/bad.toml:10: [lattice] chordwise: expected an integer in [1, 1000], got 0");
   EXPECT_EQ(error_of(with("spanwise = 12", "spanwise = -3")),
-            "/cases/bad.toml:11: [lattice] spanwise: expected an integer >= 1, got -3");
+            "/cases/bad.toml:11: [lattice] spanwise: expected an integer in [1, 1000], got -3");
   EXPECT_EQ(error_of(with("density = 1.225", "alpha_deg = 90")),
             "/cases/bad.toml:4: [flow] alpha_deg: expected an angle between -90 and 90 degrees, got 90");
   EXPECT_EQ(error_of(with("speed = 3.36", "speed = nan")),
             "/cases/bad.toml:3: [flow] speed: expected a finite number, got nan");
+}
+
+// docs/case-format.md, Limits: a count is compared as written, before it becomes an int, and refused before
+// anything is allocated; a physical quantity outside its range names its key and line, not the solver.
+TEST(CaseErrors, CountsHaveUpperBounds) {
+  EXPECT_EQ(error_of(with("chordwise = 6", "chordwise = 2147483648")),
+            "/cases/bad.toml:10: [lattice] chordwise: expected an integer in [1, 1000], got 2147483648");
+  EXPECT_EQ(error_of(with("chordwise = 6", "chordwise = 0x7fffffff")),
+            "/cases/bad.toml:10: [lattice] chordwise: expected an integer in [1, 1000], got 2147483647");
+  EXPECT_EQ(error_of(with("spanwise = 12", "spanwise = 1000000")),
+            "/cases/bad.toml:11: [lattice] spanwise: expected an integer in [1, 1000], got 1000000");
+  EXPECT_EQ(error_of(with("steps = 149", "steps = 9223372036854775807")),
+            "/cases/bad.toml:18: [time] steps: expected an integer in [1, 10000000], got 9223372036854775807");
+  EXPECT_EQ(error_of(coupled("spline_grid = 100000")),
+            "/cases/bad.toml:22: [coupling] spline_grid: expected an integer in [2, 200], got 100000");
+  EXPECT_EQ(error_of(kGood + "[structure]\nmodes = 5000\n"),
+            "/cases/bad.toml:20: [structure] modes: expected an integer in [1, 100], got 5000");
+}
+
+TEST(CaseErrors, PhysicalQuantitiesHaveRanges) {
+  EXPECT_EQ(error_of(with("span = 0.0968", "span = 1e300")),
+            "/cases/bad.toml:6: [wing] span: expected a number in [1e-06, 1000] (m), got 1e+300");
+  EXPECT_EQ(error_of(with("speed = 3.36", "speed = 1e-300")),
+            "/cases/bad.toml:3: [flow] speed: expected a number in [1e-06, 10000] (m/s), got 1e-300");
+  EXPECT_EQ(error_of(with("frequency_hz = 22.2", "frequency_hz = 1e300")),
+            "/cases/bad.toml:14: [motion] frequency_hz: expected a number in [1e-06, 1e+06] (Hz), got 1e+300");
+  EXPECT_EQ(error_of(with("dt = 9.127e-4", "dt = 1e-300")),
+            "/cases/bad.toml:17: [time] dt: expected a number in [1e-09, 1e+06] (s), got 1e-300");
+  EXPECT_EQ(error_of(kGood + "[wake]\ncore_radius = 1e30\n"),
+            "/cases/bad.toml:20: [wake] core_radius: expected a number in [1e-06, 1000] (m), got 1e+30");
+}
+
+// [motion.twist_profile]: every station list is checked where it is written, the empty one too.
+TEST(CaseErrors, TwistProfileNamesItsKeyAndLine) {
+  const std::string flapping = with("kind = \"heave\"\nfrequency_hz = 22.2\namplitude = 0.01",
+                                    "kind = \"root_angles\"\nfrequency_hz = 22.2\ntwist_deg = 5\n[motion.twist_profile]");
+  const auto profile = [&](const std::string& keys) {
+    std::string text = flapping;
+    return error_of(text.replace(text.find("[time]"), 6, keys + "\n[time]"));
+  };
+  EXPECT_EQ(profile("eta = []\nfraction = []"),
+            "/cases/bad.toml:17: [motion.twist_profile] eta: expected at least 2 stations (root to tip), got 0");
+  EXPECT_EQ(profile("eta = [0, 1]\nfraction = [0]"),
+            "/cases/bad.toml:18: [motion.twist_profile] fraction: expected 2 fractions (one per station), got 1");
+  EXPECT_EQ(profile("eta = [0, 0.7, 0.5]\nfraction = [0, 1, 1]"),
+            "/cases/bad.toml:17: [motion.twist_profile] eta: expected strictly increasing stations (entry 3)");
+  EXPECT_EQ(profile("eta = [0, 1.5]\nfraction = [0, 1]"),
+            "/cases/bad.toml:17: [motion.twist_profile] eta: expected stations in [0, 1] (entry 2)");
+}
+
+// A path that is not a regular file is named for what it is, not as missing.
+TEST(CaseErrors, DeviceOrDirectoryGivenAsAFile) {
+  EXPECT_EQ(input_error([] { load_case("/dev/null"); }), "/dev/null: a character device, not a file (expected a text file)");
+  EXPECT_EQ(input_error([] { load_case("/tmp"); }), "/tmp: a directory, not a file (expected a text file)");
+  EXPECT_EQ(input_error([] { load_case("/nonexistent/case.toml"); }), "/nonexistent/case.toml: no such file");
+  EXPECT_EQ(error_of(with("span = 0.0968\nchord = 0.0184", "planform = \"moth\"\nmodel = \"/dev/zero\"")),
+            "/cases/bad.toml:7: [wing] model: '/dev/zero' is not a regular file");
 }
 
 TEST(CaseErrors, ConflictingKeys) {
@@ -152,8 +212,6 @@ TEST(CaseErrors, CouplingNeedsAStructure) {
             "/cases/bad.toml:19: coupling: needs a [structure] section: the wing's finite-element model");
 }
 
-// kGood with a structure and the given [coupling] keys.
-std::string coupled(const std::string& keys) { return kGood + "[structure]\nmodel = \"moth\"\n[coupling]\n" + keys + "\n"; }
 
 TEST(CaseErrors, CouplingKeys) {
   EXPECT_EQ(error_of(coupled("wing = \"floppy\"")),
@@ -163,9 +221,9 @@ TEST(CaseErrors, CouplingKeys) {
   EXPECT_EQ(error_of(coupled("relaxation = 1.5")),
             "/cases/bad.toml:22: [coupling] relaxation: expected a factor in (0, 1], got 1.5");
   EXPECT_EQ(error_of(coupled("max_iterations = 0")),
-            "/cases/bad.toml:22: [coupling] max_iterations: expected an integer >= 1, got 0");
+            "/cases/bad.toml:22: [coupling] max_iterations: expected an integer in [1, 1000], got 0");
   EXPECT_EQ(error_of(coupled("tolerance = -0.01")),
-            "/cases/bad.toml:22: [coupling] tolerance: expected a positive number (a relative force increment), got -0.01");
+            "/cases/bad.toml:22: [coupling] tolerance: expected a number in [1e-15, 1] (a relative force increment), got -0.01");
   EXPECT_EQ(error_of(coupled("on_nonconvergence = \"retry\"")),
             "/cases/bad.toml:22: [coupling] on_nonconvergence: expected one of 'continue', 'stop', got \"retry\"");
   EXPECT_EQ(error_of(coupled("structure = \"elastic\"")),
@@ -284,7 +342,7 @@ TEST_F(KinematicsErrors, CsvWithABadNumberOrAMissingColumn) {
 TEST_F(KinematicsErrors, CsvNeedsTheFrequency) {
   csv(even_rows(8));
   EXPECT_EQ(run("csv = \"k.csv\""), (dir.path() / "case.toml").string() +
-                                        ":6: [motion] frequency_hz: missing required key (expected a positive number, Hz)");
+                                        ":6: [motion] frequency_hz: missing required key (expected a number in [1e-06, 1e+06], Hz)");
 }
 
 TEST_F(KinematicsErrors, PeriodOfTheFileDoesNotMatchTheCase) {
@@ -299,7 +357,7 @@ TEST_F(KinematicsErrors, BadKinematicsFile) {
   const std::string file = dir.write("k.toml", "frequency_hz = 22.2\n[phi_deg]\nsine = [50]\n").string();
   EXPECT_EQ(run("file = \"k.toml\""), file + ":3: [phi_deg] unknown key 'sine' (did you mean 'sin'?)");
   dir.write("k.toml", "[phi_deg]\nsin = [50]\n");
-  EXPECT_EQ(run("file = \"k.toml\""), file + ":1: frequency_hz: missing required key (expected a positive number, Hz)");
+  EXPECT_EQ(run("file = \"k.toml\""), file + ":1: frequency_hz: missing required key (expected a number in [1e-06, 1e+06], Hz)");
   dir.write("k.toml", "frequency_hz = 22.2\n[phi_deg]\nsin = [50, \"a\"]\n");
   EXPECT_EQ(run("file = \"k.toml\""),
             file + ":3: [phi_deg] sin: expected an array of finite numbers, item 2 is the string \"a\"");

@@ -106,7 +106,7 @@ TEST(CaseModel, BadTwistProfileNamesTheCaseLine) {
                          "kind = \"root_angles\"\nfrequency_hz = 1\ntwist_deg = 10\n"
                          "[motion.twist_profile]\neta = [0, 0.7, 0.5]\nfraction = [0, 1, 1]"));
   });
-  EXPECT_EQ(m.rfind("/cases/m.toml:13: [motion.twist_profile]: ", 0), 0u) << m;
+  EXPECT_EQ(m, "/cases/m.toml:14: [motion.twist_profile] eta: expected strictly increasing stations (entry 3)");
 }
 
 TEST(CaseModel, NoTwistKeepsTheWingRigid) {

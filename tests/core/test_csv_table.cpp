@@ -33,3 +33,15 @@ TEST(CsvTable, ErrorsNameFileLineAndColumn) {
   EXPECT_EQ(message_of([&] { CsvTable::parse("id,x\n1,nan\n", "f.csv").number(0, "x"); }),
             "f.csv:2: column 'x': expected a number, got 'nan'");
 }
+
+// docs/case-format.md, Limits: integers are checked against their range as written, rows are counted as read.
+TEST(CsvTable, IntegersAndRowsHaveBounds) {
+  const auto t = CsvTable::parse("id\n2147483648\n-5\n", "n.csv");
+  EXPECT_EQ(message_of([&] { t.integer(0, "id"); }),
+            "n.csv:2: column 'id': expected an integer in [-2147483648, 2147483647], got '2147483648'");
+  EXPECT_EQ(message_of([&] { t.integer(1, "id", 0, 10); }), "n.csv:3: column 'id': expected an integer in [0, 10], got '-5'");
+  std::string rows = "x\n";
+  for (std::size_t k = 0; k <= CsvTable::kMaxRows; ++k) rows += "1\n";
+  EXPECT_EQ(message_of([&] { CsvTable::parse(rows, "big.csv"); }),
+            "big.csv:1000002: more than 1000000 data rows (the most a table may have)");
+}

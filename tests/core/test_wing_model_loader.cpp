@@ -159,12 +159,12 @@ TEST_F(WingModelLoader, ReadsSectionConstantsAndProfiles) {
 
 TEST_F(WingModelLoader, MissingModelFile) {
   fs::remove(dir_ / "model.toml");
-  expect_error("model.toml", 0, "cannot open file");
+  expect_error("model.toml", 0, "no such file");
 }
 
 TEST_F(WingModelLoader, MissingNamedFile) {
   replace_line("model.toml", 2, "nodes = \"absent.csv\"");
-  expect_error("absent.csv", 0, "cannot open file");
+  expect_error("absent.csv", 0, "no such file");
 }
 
 TEST_F(WingModelLoader, MissingKey) {
@@ -266,14 +266,14 @@ TEST_F(WingModelLoader, NonConvexQuad) {
 
 TEST_F(WingModelLoader, ZeroThickness) {
   replace_line("sections.toml", 9, "thickness_root_m = 0");
-  expect_error("sections.toml", 9, "[skin.membrane] thickness_root_m: expected a positive number (m), got 0");
+  expect_error("sections.toml", 9, "[skin.membrane] thickness_root_m: expected a number in [1e-12, 1] (m), got 0");
 }
 
 TEST_F(WingModelLoader, NegativeProfileThickness) {
   write("sections.toml", "[beam.vein]\nmaterial = \"cuticle\"\nvein_type = 2\ninner_radius_m = 60e-6\n"
                          "outer_radius_m = 70e-6\n\n[skin.membrane]\nmaterial = \"cuticle\"\n"
                          "profile_span_fraction = [0.0, 1.0]\nprofile_thickness_m = [30e-6, -1e-6]\n");
-  expect_error("sections.toml", 10, "profile_thickness_m: expected positive thicknesses");
+  expect_error("sections.toml", 10, "profile_thickness_m: expected thicknesses in [1e-12, 1] m, got -1e-06");
 }
 
 TEST_F(WingModelLoader, ProfileKnotsOutOfOrder) {
@@ -285,7 +285,7 @@ TEST_F(WingModelLoader, ProfileKnotsOutOfOrder) {
 
 TEST_F(WingModelLoader, NegativeRadius) {
   replace_line("sections.toml", 5, "outer_radius_m = -70e-6");
-  expect_error("sections.toml", 5, "[beam.vein] outer_radius_m: expected a positive number");
+  expect_error("sections.toml", 5, "[beam.vein] outer_radius_m: expected a number in [0, 1] (m), got -7e-05");
 }
 
 TEST_F(WingModelLoader, InnerRadiusBeyondOuter) {
@@ -305,17 +305,17 @@ TEST_F(WingModelLoader, BadVeinType) {
 
 TEST_F(WingModelLoader, ZeroModulus) {
   replace_line("materials.toml", 2, "E1_Pa = 0");
-  expect_error("materials.toml", 2, "[cuticle] E1_Pa: expected a positive number (Pa), got 0");
+  expect_error("materials.toml", 2, "[cuticle] E1_Pa: expected a number in [1, 1e+13] (Pa), got 0");
 }
 
 TEST_F(WingModelLoader, NegativeShearModulus) {
   replace_line("materials.toml", 5, "G12_Pa = -3.8e9");
-  expect_error("materials.toml", 5, "[cuticle] G12_Pa: expected a positive number");
+  expect_error("materials.toml", 5, "[cuticle] G12_Pa: expected a number in [1, 1e+13] (Pa), got -3.8e+09");
 }
 
 TEST_F(WingModelLoader, ZeroDensity) {
   replace_line("materials.toml", 6, "density_kg_m3 = 0");
-  expect_error("materials.toml", 6, "[cuticle] density_kg_m3: expected a positive number");
+  expect_error("materials.toml", 6, "[cuticle] density_kg_m3: expected a number in [0.001, 100000] (kg/m^3), got 0");
 }
 
 TEST_F(WingModelLoader, PoissonRatioOutOfRange) {
@@ -325,7 +325,40 @@ TEST_F(WingModelLoader, PoissonRatioOutOfRange) {
 
 TEST_F(WingModelLoader, SelfIntersectingOutline) {
   write("outline.csv", "x_m,y_m\n0,0\n0.01,0\n0,0.02\n0.01,0.02\n");  // a bow tie
-  expect_error("outline.csv", 0, "planform outline intersects itself");
+  expect_error("outline.csv", 5, "planform outline intersects itself (edge 2 crosses edge 4)");
+}
+
+// The format requires every span station to cross the outline exactly twice: here the leading edge comes
+// down from the tip to y = 4 mm and goes back up to y = 10 mm before it returns to the root.
+TEST_F(WingModelLoader, OutlineWhoseLeadingEdgeDoublesBack) {
+  write("outline.csv", "x_m,y_m\n0,0\n0.01,0\n0.01,0.02\n0,0.02\n0.001,0.004\n0.004,0.01\n");
+  expect_error("outline.csv", 6, "planform outline turns back along the span at point 5 (0.001, 0.004) m");
+}
+
+// docs/wing-model-format.md, Limits: each is refused where it is written, before the model is built.
+TEST_F(WingModelLoader, CountsAndValuesHaveBounds) {
+  replace_line("nodes.csv", 5, "99999999999,0.01,0.02,0");
+  expect_error("nodes.csv", 5, "column 'id': expected an integer in [0, 999999999], got '99999999999'");
+  replace_line("nodes.csv", 5, "4,1e300,0.02,0");
+  expect_error("nodes.csv", 5, "column 'x_m': expected a coordinate within +-1000 m, got 1e+300");
+  write("nodes.csv", kValidModel.at("nodes.csv"));
+  replace_line("materials.toml", 2, "E1_Pa = 1e300");
+  expect_error("materials.toml", 2, "[cuticle] E1_Pa: expected a number in [1, 1e+13] (Pa), got 1e+300");
+  write("materials.toml", kValidModel.at("materials.toml"));
+  std::string many = "id,x_m,y_m,clamped\n";
+  for (int k = 0; k <= 100'000; ++k) many += std::to_string(k) + ",0,0,0\n";
+  write("nodes.csv", many);
+  expect_error("nodes.csv", 0, "100001 nodes; a model may have at most 100000");
+}
+
+TEST_F(WingModelLoader, DeviceGivenAsAModelFile) {
+  replace_line("model.toml", 2, "nodes = \"/dev/zero\"");
+  try {
+    load();
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: a character device, not a file (expected a text file)");
+  }
 }
 
 TEST_F(WingModelLoader, NonNumericOutline) {

@@ -10,12 +10,18 @@
 namespace flapsim {
 namespace {
 
-constexpr long kMaxSteps = 10'000'000;  // a bound on what a run preallocates (the wake grows one row a step)
+// The bounds of docs/case-format.md (Limits): counts before anything is allocated, physical quantities
+// wide enough for any insect, bird or wind-tunnel model and narrow enough that no product of them overflows.
+constexpr int kMaxSteps = 10'000'000;  // a run preallocates its wake, one row a step
+constexpr double kMinLength = 1e-6, kMaxLength = 1e3;        // m: span, chord, amplitude, core radius
+constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e4;          // m/s
+constexpr double kMinDensity = 1e-6, kMaxDensity = 1e4;      // kg/m^3
+constexpr double kMinFrequency = 1e-6, kMaxFrequency = 1e6;  // Hz
+constexpr double kMinStep = 1e-9, kMaxStep = 1e6;            // s
 
-double non_negative(const TomlSection& s, std::string_view key, std::string_view unit) {
-  const double v = s.number(key);
-  if (v < 0) s.fail(key, "expected a non-negative number (" + std::string(unit) + "), got " + format_number(v));
-  return v;
+double required_frequency(const TomlSection& s) { return s.in_range("frequency_hz", "Hz", kMinFrequency, kMaxFrequency); }
+std::optional<double> optional_frequency(const TomlSection& s) {
+  return s.optional_in_range("frequency_hz", "Hz", kMinFrequency, kMaxFrequency);
 }
 
 // An angle in (-90, 90) degrees (wind axes are undefined at 90), default 0; in rad.
@@ -29,7 +35,7 @@ double angle_below_right(const TomlSection& s, std::string_view key) {
 void parse_root_angles(const TomlSection& s, const std::filesystem::path& case_dir, MotionSpec& m) {
   const bool from_file = s.has("file"), from_csv = s.has("csv");
   if (from_file && from_csv) s.fail("csv", "give either 'file' or 'csv', not both");
-  const auto frequency = s.optional_positive("frequency_hz", "Hz");
+  const auto frequency = optional_frequency(s);
   KinematicsFile k;
   if (from_file) {
     m.source = resolve_input_path(s, "file", case_dir);
@@ -39,7 +45,7 @@ void parse_root_angles(const TomlSection& s, const std::filesystem::path& case_d
                                  m.source.filename().string() + "), got " + format_number(*frequency) +
                                  "; leave the key out to use the file's");
   } else {
-    k.frequency_hz = frequency ? *frequency : s.positive("frequency_hz", "Hz");  // required here
+    k.frequency_hz = frequency ? *frequency : required_frequency(s);  // required here
     if (from_csv) {
       m.source = resolve_input_path(s, "csv", case_dir);
       k = load_kinematics_csv(m.source, k.frequency_hz);
@@ -70,14 +76,16 @@ std::filesystem::path resolve_input_path(const TomlSection& section, std::string
                                   : std::filesystem::path(*text).is_absolute() ? std::filesystem::path(*text)
                                                                                : case_dir / *text;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) section.fail(key, "no such file '" + p.string() + "'");
+  const std::filesystem::file_type type = std::filesystem::status(p, ec).type();
+  if (type == std::filesystem::file_type::not_found) section.fail(key, "no such file '" + p.string() + "'");
+  if (type != std::filesystem::file_type::regular) section.fail(key, "'" + p.string() + "' is not a regular file");
   return p.lexically_normal();
 }
 
 FlowSpec parse_flow_section(const TomlSection& s) {
   FlowSpec f;
-  f.speed = s.positive("speed", "m/s");
-  f.density = s.optional_positive("density", "kg/m^3").value_or(f.density);
+  f.speed = s.in_range("speed", "m/s", kMinSpeed, kMaxSpeed);
+  f.density = s.optional_in_range("density", "kg/m^3", kMinDensity, kMaxDensity).value_or(f.density);
   f.alpha = angle_below_right(s, "alpha_deg");
   f.beta = angle_below_right(s, "beta_deg");
   s.reject_unknown_keys();
@@ -93,8 +101,8 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
       if (s.has(key)) s.fail(key, "the moth planform's size comes from its wing model; remove this key");
     w.model = s.has("model") ? resolve_input_path(s, "model", case_dir) : asset_path("moth/model.toml");
   } else {
-    w.span = s.positive("span", "m");
-    w.chord = s.positive("chord", "m");
+    w.span = s.in_range("span", "m", kMinLength, kMaxLength);
+    w.chord = s.in_range("chord", "m", kMinLength, kMaxLength);
   }
   s.reject_unknown_keys();
   return w;
@@ -102,8 +110,8 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
 
 LatticeSpec parse_lattice_section(const TomlSection& s) {
   LatticeSpec l;
-  l.n_chord = static_cast<int>(s.optional_at_least("chordwise", 1).value_or(l.n_chord));
-  l.n_span = static_cast<int>(s.optional_at_least("spanwise", 1).value_or(l.n_span));
+  l.n_chord = s.optional_count("chordwise", 1, kMaxPanelsPerSide).value_or(l.n_chord);
+  l.n_span = s.optional_count("spanwise", 1, kMaxPanelsPerSide).value_or(l.n_span);
   l.chordwise = s.choice_or("spacing_chordwise", kSpacingNames, l.chordwise);
   l.spanwise = s.choice_or("spacing_spanwise", kSpacingNames, l.spanwise);
   s.reject_unknown_keys();
@@ -117,15 +125,15 @@ MotionSpec parse_motion_section(const TomlSection& s, const std::filesystem::pat
     case MotionKind::Fixed:
       break;
     case MotionKind::Heave:
-      m.frequency_hz = s.positive("frequency_hz", "Hz");
-      m.amplitude = non_negative(s, "amplitude", "m");
+      m.frequency_hz = required_frequency(s);
+      m.amplitude = s.in_range("amplitude", "m", 0.0, kMaxLength);
       m.phase = s.number_or("phase_deg", 0.0) * kRadPerDeg;
       break;
     case MotionKind::Pitch:
-      m.frequency_hz = s.positive("frequency_hz", "Hz");
-      m.amplitude = non_negative(s, "amplitude_deg", "degrees") * kRadPerDeg;
+      m.frequency_hz = required_frequency(s);
+      m.amplitude = s.in_range("amplitude_deg", "degrees", 0.0, 90.0) * kRadPerDeg;
       m.phase = s.number_or("phase_deg", 0.0) * kRadPerDeg;
-      m.pivot_chord = s.number_or("pivot_chord", m.pivot_chord);
+      m.pivot_chord = s.optional_in_range("pivot_chord", "root chords from the leading edge", -10.0, 10.0).value_or(m.pivot_chord);
       break;
     case MotionKind::RootAngles:
       parse_root_angles(s, case_dir, m);
@@ -133,7 +141,8 @@ MotionSpec parse_motion_section(const TomlSection& s, const std::filesystem::pat
         if (!m.angles.twist) s.fail("twist_profile", "needs twist_deg, the tip twist the profile scales");
         m.twist_eta = profile->numbers_or_empty("eta");
         m.twist_fraction = profile->numbers_or_empty("fraction");
-        m.twist_profile_where = s.file() + ":" + std::to_string(profile->line()) + ": [" + profile->path() + "]";
+        if (const auto problem = twist_profile_problem(m.twist_eta, m.twist_fraction))
+          profile->fail(problem->key, problem->what);
         profile->reject_unknown_keys();
       }
       break;
@@ -148,7 +157,7 @@ RenderSpec parse_render_section(const TomlSection& s) {
   const auto preset = s.optional_choice("camera", camera_preset_names());
   const auto azimuth = s.optional_number("azimuth_deg");
   const auto elevation = s.optional_number("elevation_deg");
-  const auto distance = s.optional_positive("distance", "times the distance that frames the wings and wake");
+  const auto distance = s.optional_in_range("distance", "times the distance that frames the wings and wake", 1e-3, 1e3);
   if (preset || azimuth || elevation || distance) {
     r.camera = camera_preset(camera_preset_names()[preset.value_or(0)], "camera");
     if (azimuth) r.camera->azimuth = *azimuth * kRadPerDeg;
@@ -165,7 +174,7 @@ RenderSpec parse_render_section(const TomlSection& s) {
 WakeSpec parse_wake_section(const TomlSection& s) {
   WakeSpec w;
   w.model = s.choice_or("model", kWakeModelNames, w.model);
-  w.core_radius = s.optional_positive("core_radius", "m").value_or(w.core_radius);
+  w.core_radius = s.optional_in_range("core_radius", "m", kMinLength, kMaxLength).value_or(w.core_radius);
   w.shed_fraction = s.optional_positive("shed_fraction", "fraction of U dt").value_or(w.shed_fraction);
   if (w.shed_fraction > 1.0)
     s.fail("shed_fraction", "expected a fraction of U dt in (0, 1], got " + format_number(w.shed_fraction));
@@ -175,9 +184,9 @@ WakeSpec parse_wake_section(const TomlSection& s) {
 
 TimeSpec parse_time_section(const TomlSection& s, const MotionSpec& motion) {
   TimeSpec t;
-  const auto dt = s.optional_positive("dt", "s");
-  const auto per_cycle = s.optional_at_least("steps_per_cycle", 1);
-  const auto steps = s.optional_at_least("steps", 1);
+  const auto dt = s.optional_in_range("dt", "s", kMinStep, kMaxStep);
+  const auto per_cycle = s.optional_count("steps_per_cycle", 1, kMaxSteps);
+  const auto steps = s.optional_count("steps", 1, kMaxSteps);
   const auto cycles = s.optional_positive("cycles", "periods of the motion");
   if (dt && per_cycle) s.fail("steps_per_cycle", "give either dt or steps_per_cycle, not both");
   if (steps && cycles) s.fail("cycles", "give either steps or cycles, not both");

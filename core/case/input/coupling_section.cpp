@@ -11,10 +11,10 @@ CouplingOptions parse_coupling_section(const TomlSection& s) {
   CouplingOptions o;
   o.condition = s.choice_or("wing", kWingConditionNames, o.condition);
   o.spline.kind = s.choice_or("spline", kSplineKindNames, o.spline.kind);
-  o.spline.alpha = s.optional_positive("alpha", "a penalty constant").value_or(o.spline.alpha);
-  o.spline.grid = static_cast<int>(s.optional_at_least("spline_grid", 2).value_or(o.spline.grid));
-  o.tolerance = s.optional_positive("tolerance", "a relative force increment").value_or(o.tolerance);
-  o.max_iterations = static_cast<int>(s.optional_at_least("max_iterations", 1).value_or(o.max_iterations));
+  o.spline.alpha = s.optional_in_range("alpha", "a penalty constant", 1e-12, 1e12).value_or(o.spline.alpha);
+  o.spline.grid = s.optional_count("spline_grid", 2, kMaxSplineGrid).value_or(o.spline.grid);
+  o.tolerance = s.optional_in_range("tolerance", "a relative force increment", 1e-15, 1.0).value_or(o.tolerance);
+  o.max_iterations = s.optional_count("max_iterations", 1, kMaxCouplingIterations).value_or(o.max_iterations);
   if (const auto r = s.optional_positive("relaxation", "a factor in (0, 1]")) {
     if (*r > 1) s.fail("relaxation", "expected a factor in (0, 1], got " + format_number(*r));
     o.relaxation = *r;

@@ -29,8 +29,8 @@ std::shared_ptr<const PeriodicSignal> read_angle_deg(const TomlSection& section,
   if (!section.is_table(key)) return constant_signal(section.number(key) * kRadPerDeg);
   const TomlSection series = section.table(key);
   const double mean = series.number_or("mean", 0.0);
-  auto cos_coeffs = to_radians(series.numbers_or_empty("cos"));
-  auto sin_coeffs = to_radians(series.numbers_or_empty("sin"));
+  auto cos_coeffs = to_radians(series.numbers_or_empty("cos", kMaxHarmonics));
+  auto sin_coeffs = to_radians(series.numbers_or_empty("sin", kMaxHarmonics));
   series.reject_unknown_keys();
   return std::make_shared<FourierSignal>(frequency_hz, mean * kRadPerDeg, std::move(cos_coeffs),
                                          std::move(sin_coeffs));

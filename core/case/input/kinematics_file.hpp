@@ -14,8 +14,10 @@
 
 namespace flapsim {
 
+inline constexpr std::size_t kMaxHarmonics = 1000;  // cos and sin coefficients of one angle, at most
+
 // One angle, `key` of `section`: a number (constant, degrees) or a table `mean`, `cos`, `sin` (degrees):
-// value(t) = mean + sum_k [cos[k-1] cos(2 pi k f t) + sin[k-1] sin(2 pi k f t)]. nullptr if absent.
+// value(t) = mean + sum_k (k up to kMaxHarmonics) [cos[k-1] cos(2 pi k f t) + sin[k-1] sin(2 pi k f t)]. nullptr if absent.
 std::shared_ptr<const PeriodicSignal> read_angle_deg(const TomlSection& section, std::string_view key,
                                                      double frequency_hz);
 

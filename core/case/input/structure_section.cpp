@@ -13,8 +13,8 @@ StructureOptions parse_structure_section(const TomlSection& section, const std::
     o.model = resolve_input_path(section, "model", case_dir);
   o.dofs = section.choice_or("dofs", kDofSetNames, o.dofs);
   o.skin = section.choice_or("skin", kSkinModelNames, o.skin);
-  o.stiffness_factor = section.optional_positive("stiffness_factor", "a factor");
-  o.modes = static_cast<int>(section.optional_at_least("modes", 1).value_or(o.modes));
+  o.stiffness_factor = section.optional_in_range("stiffness_factor", "a factor", 1e-6, 1e6);
+  o.modes = section.optional_count("modes", 1, kMaxModes).value_or(o.modes);
   section.reject_unknown_keys();
   return o;
 }

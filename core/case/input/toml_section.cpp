@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/common/errors.hpp"
 
@@ -127,6 +124,22 @@ double TomlSection::positive(std::string_view key, std::string_view unit) const 
   return *v;
 }
 
+std::optional<double> TomlSection::optional_in_range(std::string_view key, std::string_view unit, double minimum,
+                                                     double maximum) const {
+  const auto v = optional_number(key);
+  if (v && !(*v >= minimum && *v <= maximum))
+    fail(key, "expected a number in [" + format_number(minimum) + ", " + format_number(maximum) + "] (" +
+                  std::string(unit) + "), got " + format_number(*v));
+  return v;
+}
+
+double TomlSection::in_range(std::string_view key, std::string_view unit, double minimum, double maximum) const {
+  const auto v = optional_in_range(key, unit, minimum, maximum);
+  if (!v) fail_missing(key, "a number in [" + format_number(minimum) + ", " + format_number(maximum) + "], " +
+                                std::string(unit));
+  return *v;
+}
+
 std::optional<long> TomlSection::optional_integer(std::string_view key) const {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;
@@ -140,11 +153,13 @@ long TomlSection::integer(std::string_view key) const {
   return *v;
 }
 
-std::optional<long> TomlSection::optional_at_least(std::string_view key, long minimum) const {
+std::optional<int> TomlSection::optional_count(std::string_view key, int minimum, int maximum) const {
   const auto v = optional_integer(key);
-  if (v && *v < minimum)
-    fail(key, "expected an integer >= " + std::to_string(minimum) + ", got " + std::to_string(*v));
-  return v;
+  if (!v) return std::nullopt;
+  if (*v < minimum || *v > maximum)
+    fail(key, "expected an integer in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " +
+                  std::to_string(*v));
+  return static_cast<int>(*v);
 }
 
 bool TomlSection::boolean_or(std::string_view key, bool fallback) const {
@@ -167,10 +182,12 @@ std::string TomlSection::string(std::string_view key) const {
   return *v;
 }
 
-std::vector<double> TomlSection::numbers_or_empty(std::string_view key) const {
+std::vector<double> TomlSection::numbers_or_empty(std::string_view key, std::size_t max_items) const {
   const toml::node* node = find(key);
   if (!node) return {};
   if (!node->is_array()) fail(key, "expected an array of numbers, got " + describe(*node));
+  if (node->as_array()->size() > max_items)
+    fail(key, "expected at most " + std::to_string(max_items) + " numbers, got " + std::to_string(node->as_array()->size()));
   std::vector<double> out;
   for (const toml::node& item : *node->as_array()) {
     const auto v = item.value<double>();
@@ -234,15 +251,6 @@ toml::table parse_toml_text(std::string_view text, const std::string& name) {
   } catch (const toml::parse_error& e) {
     throw InputError(name, static_cast<int>(e.source().begin.line), "TOML syntax: " + std::string(e.description()));
   }
-}
-
-std::string read_input_file(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!std::filesystem::is_regular_file(path, ec) || !in) throw InputError(path, 0, "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 toml::table parse_toml_file(const std::string& path) { return parse_toml_text(read_input_file(path), path); }

@@ -15,6 +15,7 @@
 
 #include "core/common/enum_names.hpp"
 #include "core/common/format.hpp"
+#include "core/io/input_file.hpp"
 
 namespace flapsim {
 
@@ -37,15 +38,22 @@ class TomlSection {
   double number_or(std::string_view key, double fallback) const { return optional_number(key).value_or(fallback); }
   double positive(std::string_view key, std::string_view unit) const;  // > 0
   std::optional<double> optional_positive(std::string_view key, std::string_view unit) const;
+  // A number in [minimum, maximum] (the bounds of a physical quantity, docs/case-format.md, Limits).
+  double in_range(std::string_view key, std::string_view unit, double minimum, double maximum) const;
+  std::optional<double> optional_in_range(std::string_view key, std::string_view unit, double minimum,
+                                          double maximum) const;
 
   long integer(std::string_view key) const;
   std::optional<long> optional_integer(std::string_view key) const;
-  std::optional<long> optional_at_least(std::string_view key, long minimum) const;  // integer >= minimum
+  // An integer in [minimum, maximum], compared as the file's 64-bit value before it is narrowed to int.
+  std::optional<int> optional_count(std::string_view key, int minimum, int maximum) const;
 
   bool boolean_or(std::string_view key, bool fallback) const;
   std::string string(std::string_view key) const;
   std::optional<std::string> optional_string(std::string_view key) const;
-  std::vector<double> numbers_or_empty(std::string_view key) const;  // an array of numbers; [] if absent
+  // An array of at most `max_items` numbers; [] if absent.
+  std::vector<double> numbers_or_empty(std::string_view key, std::size_t max_items = kMaxArrayItems) const;
+  static constexpr std::size_t kMaxArrayItems = 10'000;
 
   // One of the named values of an enum's table (core/common/enum_names.hpp), if the key is given; the
   // error lists them all.
@@ -81,9 +89,7 @@ class TomlSection {
   mutable std::set<std::string, std::less<>> asked_;
 };
 
-// The whole of a text file; InputError "<path>: cannot open file" if it is not a readable regular file.
-std::string read_input_file(const std::string& path);
-// Parses a whole TOML file; a syntax error becomes InputError "<file>:<line>: <what toml++ says>".
+// Parses a whole TOML file (read_input_file, core/io/input_file.hpp); a syntax error becomes InputError "<file>:<line>: <what toml++ says>".
 toml::table parse_toml_file(const std::string& path);
 toml::table parse_toml_text(std::string_view text, const std::string& name);
 

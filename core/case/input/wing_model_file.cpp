@@ -15,6 +15,30 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The bounds of docs/wing-model-format.md (Limits).
+constexpr std::size_t kMaxNodes = 100'000, kMaxElements = 200'000;
+constexpr int kMaxId = 999'999'999;
+constexpr double kMaxCoordinate = 1e3;               // m, |x| and |y| of a node or outline point
+constexpr double kMinModulus = 1.0, kMaxModulus = 1e13;  // Pa
+constexpr double kMinDensity = 1e-3, kMaxDensity = 1e5;  // kg/m^3
+constexpr double kMaxRadius = 1.0;                   // m, tube radii and skin thickness
+
+// Refuses a table with more than `most` rows before anything is made of them.
+void require_at_most(const CsvTable& t, std::size_t most, const char* what) {
+  if (t.rows() > most)
+    throw InputError(t.name(), 0, std::to_string(t.rows()) + " " + what + "; a model may have at most " +
+                                      std::to_string(most));
+}
+
+// A coordinate column of row r, within +-kMaxCoordinate m.
+double coordinate(const CsvTable& t, std::size_t r, const std::string& column) {
+  const double v = t.number(r, column);
+  if (std::abs(v) > kMaxCoordinate)
+    throw InputError(t.name(), t.line(r), "column '" + column + "': expected a coordinate within +-" +
+                                              format_number(kMaxCoordinate) + " m, got " + format_number(v));
+  return v;
+}
+
 template <class T>
 int index_by_name(const std::vector<T>& items, const std::string& name) {
   for (std::size_t i = 0; i < items.size(); ++i)
@@ -54,11 +78,11 @@ std::vector<Material> read_materials(const fs::path& path) {
     const TomlSection f = top.table(name);
     Material m;
     m.name = name;
-    m.E1 = f.positive("E1_Pa", "Pa");
-    m.E2 = f.positive("E2_Pa", "Pa");
+    m.E1 = f.in_range("E1_Pa", "Pa", kMinModulus, kMaxModulus);
+    m.E2 = f.in_range("E2_Pa", "Pa", kMinModulus, kMaxModulus);
     m.nu12 = f.number("nu12");
-    m.G12 = f.positive("G12_Pa", "Pa");
-    m.density = f.positive("density_kg_m3", "kg/m^3");
+    m.G12 = f.in_range("G12_Pa", "Pa", kMinModulus, kMaxModulus);
+    m.density = f.in_range("density_kg_m3", "kg/m^3", kMinDensity, kMaxDensity);
     // Plane-stress compliance is positive definite only for nu12^2 < E1 / E2.
     if (!(m.nu12 * m.nu12 < m.E1 / m.E2))
       f.fail("nu12", "expected |nu12| < sqrt(E1 / E2) = " + format_number(std::sqrt(m.E1 / m.E2)) + ", got " +
@@ -87,9 +111,8 @@ BeamSection read_beam_section(const TomlSection& f, const std::string& name, con
   s.vein_type = static_cast<int>(type);
   if (uses_first_of(f, {"inner_radius_m", "outer_radius_m"}, {"area_m2", "polar_moment_m4", "bending_moment_m4"},
                     "inner_radius_m and outer_radius_m (a tube) or area_m2 and polar_moment_m4")) {
-    s.inner_radius = f.number("inner_radius_m");
-    s.outer_radius = f.positive("outer_radius_m", "m");
-    if (s.inner_radius < 0) f.fail("inner_radius_m", "expected a radius >= 0, got " + format_number(s.inner_radius));
+    s.inner_radius = f.in_range("inner_radius_m", "m", 0.0, kMaxRadius);
+    s.outer_radius = f.in_range("outer_radius_m", "m", 0.0, kMaxRadius);
     if (!(s.outer_radius > s.inner_radius))
       f.fail("outer_radius_m", "expected an outer radius larger than the inner radius " + format_number(s.inner_radius));
     const double r4 = std::pow(s.outer_radius, 4) - std::pow(s.inner_radius, 4);
@@ -97,10 +120,10 @@ BeamSection read_beam_section(const TomlSection& f, const std::string& name, con
     s.I_bend = M_PI / 4 * r4;
     s.J = M_PI / 2 * r4;
   } else {
-    s.area = f.positive("area_m2", "m^2");
-    s.J = f.positive("polar_moment_m4", "m^4");
+    s.area = f.in_range("area_m2", "m^2", 1e-30, 1.0);
+    s.J = f.in_range("polar_moment_m4", "m^4", 1e-40, 1.0);
     // A round section's bending moment is half its polar moment.
-    s.I_bend = f.optional_positive("bending_moment_m4", "m^4").value_or(0.5 * s.J);
+    s.I_bend = f.optional_in_range("bending_moment_m4", "m^4", 1e-40, 1.0).value_or(0.5 * s.J);
   }
   f.reject_unknown_keys();
   return s;
@@ -114,8 +137,8 @@ SkinSection read_skin_section(const TomlSection& f, const std::string& name, con
   s.fibre_angle = f.number_or("fibre_angle_deg", 0.0) * kRadPerDeg;
   if (uses_first_of(f, {"thickness_root_m", "thickness_tip_m"}, {"profile_span_fraction", "profile_thickness_m"},
                     "thickness_root_m and thickness_tip_m or profile_span_fraction and profile_thickness_m")) {
-    s.thickness_root = f.positive("thickness_root_m", "m");
-    s.thickness_tip = f.positive("thickness_tip_m", "m");
+    s.thickness_root = f.in_range("thickness_root_m", "m", 1e-12, kMaxRadius);
+    s.thickness_tip = f.in_range("thickness_tip_m", "m", 1e-12, kMaxRadius);
     f.reject_unknown_keys();
     return s;
   }
@@ -132,7 +155,8 @@ SkinSection read_skin_section(const TomlSection& f, const std::string& name, con
     f.fail("profile_thickness_m", "expected " + std::to_string(fr.size()) + " thicknesses (one per knot), got " +
                                       std::to_string(s.profile_thickness.size()));
   for (double t : s.profile_thickness)
-    if (!(t > 0)) f.fail("profile_thickness_m", "expected positive thicknesses, got " + format_number(t));
+    if (!(t >= 1e-12 && t <= kMaxRadius))
+      f.fail("profile_thickness_m", "expected thicknesses in [1e-12, 1] m, got " + format_number(t));
   s.thickness_root = s.profile_thickness.front();
   s.thickness_tip = s.profile_thickness.back();
   f.reject_unknown_keys();
@@ -167,16 +191,17 @@ bool parse_flag(const std::string& v, bool& out) {
 void read_nodes(const fs::path& path, WingModel& model) {
   const CsvTable t = CsvTable::read(path.string());
   t.require_columns({"id", "x_m", "y_m", "clamped"});
+  require_at_most(t, kMaxNodes, "nodes");
   std::map<int, int> line_of;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     StructNode n;
-    n.id = static_cast<int>(t.integer(r, "id"));
+    n.id = t.integer(r, "id", 0, kMaxId);
     n.source_line = t.line(r);
     if (const auto it = line_of.find(n.id); it != line_of.end())
       throw InputError(path.string(), n.source_line,
                        "duplicate node id " + std::to_string(n.id) + " (first on line " + std::to_string(it->second) + ")");
     line_of[n.id] = n.source_line;
-    n.xy = Vec2(t.number(r, "x_m"), t.number(r, "y_m"));
+    n.xy = Vec2(coordinate(t, r, "x_m"), coordinate(t, r, "y_m"));
     if (!parse_flag(t.text(r, "clamped"), n.clamped))
       throw InputError(path.string(), n.source_line, "column 'clamped': expected 0 or 1, got '" + t.text(r, "clamped") + "'");
     if (t.has_column("note")) n.note = t.text(r, "note");
@@ -215,11 +240,12 @@ void orient_skin(StructElement& e, const WingModel& model, double min_area, cons
 void read_elements(const fs::path& path, const fs::path& nodes_file, const fs::path& sections_file, WingModel& model) {
   const CsvTable t = CsvTable::read(path.string());
   t.require_columns({"id", "shape", "n1", "n2", "n3", "n4", "section"});
+  require_at_most(t, kMaxElements, "elements");
   const double size = extent(model);
   std::map<int, int> line_of;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     StructElement e;
-    e.id = static_cast<int>(t.integer(r, "id"));
+    e.id = t.integer(r, "id", 0, kMaxId);
     e.source_line = t.line(r);
     const std::string file = path.string();
     auto fail = [&](const std::string& problem) { throw InputError(file, e.source_line, problem); };
@@ -240,7 +266,7 @@ void read_elements(const fs::path& path, const fs::path& nodes_file, const fs::p
         fail("a " + shape + " has " + std::to_string(e.node_count()) + " nodes (n1..n" + std::to_string(e.node_count()) +
              "), column '" + columns[k] + "' " + (given ? "must be empty" : "is empty"));
       if (!given) continue;
-      const int id = static_cast<int>(t.integer(r, columns[k]));
+      const int id = t.integer(r, columns[k], 0, kMaxId);
       e.nodes[k] = model.node_index(id);
       if (e.nodes[k] < 0) fail("node " + std::to_string(id) + " is not defined in " + nodes_file.string());
       for (int j = 0; j < k; ++j)
@@ -271,9 +297,14 @@ void read_elements(const fs::path& path, const fs::path& nodes_file, const fs::p
 Planform read_outline(const fs::path& path) {
   const CsvTable t = CsvTable::read(path.string());
   t.require_columns({"x_m", "y_m"});
+  require_at_most(t, kMaxOutlinePoints, "outline points");
   std::vector<Vec2> points;
-  for (std::size_t r = 0; r < t.rows(); ++r) points.emplace_back(t.number(r, "x_m"), t.number(r, "y_m"));
-  return Planform(std::move(points), path.string());
+  std::vector<int> lines;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    points.emplace_back(coordinate(t, r, "x_m"), coordinate(t, r, "y_m"));
+    lines.push_back(t.line(r));
+  }
+  return Planform(std::move(points), path.string(), lines);
 }
 
 void check_usage(const WingModel& model) {
@@ -309,7 +340,7 @@ WingModel load_wing_model(const fs::path& model_toml) {
   model.files = {dir / top.string("nodes"), dir / top.string("elements"),
                  dir / top.string("sections"), dir / top.string("materials"),
                  dir / top.string("outline")};
-  model.corrugation_bending_factor = top.optional_positive("corrugation_bending_factor", "-").value_or(1.0);
+  model.corrugation_bending_factor = top.optional_in_range("corrugation_bending_factor", "-", 1e-6, 1e6).value_or(1.0);
   top.reject_unknown_keys();
 
   model.materials = read_materials(model.files.materials);

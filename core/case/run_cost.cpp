@@ -1,0 +1,95 @@
+#include "core/case/run_cost.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+
+namespace flapsim {
+namespace {
+
+// Rates of one core of the reference machine (docs/performance.md, "What check estimates").
+constexpr double kWakeEvaluationsPerSecond = 1.15e9;    // vectorised Biot-Savart kernel, segment-point pairs
+constexpr double kInfluenceEvaluationsPerSecond = 5e7;  // the influence matrix's segment-point pairs
+constexpr double kLuFlopsPerSecond = 8e9;               // Eigen's PartialPivLU, 2/3 n^3 flops
+
+constexpr std::uint64_t kDouble = sizeof(double), kVec3 = 3 * sizeof(double);
+
+// Whether the wing's geometry seen from its own axes changes every step, so the influence matrix is built
+// and factorized again (AeroSolver refactorizes when it does): a flapping pair moves against its mirror
+// image, a prescribed twist or a free wing deforms the lattice.
+bool refactorizes_every_step(const CaseSpec& spec) {
+  if (spec.motion.kind != MotionKind::RootAngles) return false;
+  return spec.wing.symmetric || spec.motion.angles.twist || spec.coupling.condition == WingCondition::Free;
+}
+
+}  // namespace
+
+RunCost estimate_run_cost(const CaseSpec& spec) {
+  const std::uint64_t nc = spec.lattice.n_chord, ns = spec.lattice.n_span, steps = spec.time.steps;
+  const std::uint64_t panels = nc * ns;
+  const std::uint64_t corners = (nc + 1) * (ns + 1);
+  const std::uint64_t bound_segments = (nc + 1) * ns + nc * (ns + 1);
+  const double images = spec.wing.symmetric ? 2.0 : 1.0;  // the mirror image doubles every evaluation
+  const bool wake = spec.wake.model != WakeModel::none;
+  const bool free_wake = spec.wake.model == WakeModel::free;
+  const std::uint64_t wake_rows = wake ? steps : 0;
+
+  RunCost cost;
+  // AeroSolver: the influence matrix and its LU factors, the sheet of bound and wake nodes (11 arrays), its
+  // ring strengths, the targets and velocities of the largest evaluation, the wing's own arrays, the step
+  // history; the run keeps one force and one wing-beat row a step (~ 0.5 KiB together).
+  const std::uint64_t sheet_nodes = (nc + wake_rows + 1) * (ns + 1);
+  cost.influence_bytes = 2 * panels * panels * kDouble;
+  const std::uint64_t targets = std::max({panels, sheet_nodes, bound_segments});
+  cost.memory_bytes = cost.influence_bytes + 11 * sheet_nodes * kDouble + (nc + wake_rows) * ns * kDouble +
+                      2 * targets * kVec3 + (12 * corners + 8 * panels) * kVec3 + 600 * steps;
+  // The snapshot of the last step (wake nodes and strengths), made once a step.
+  cost.memory_bytes += sheet_nodes * (kVec3 + kDouble);
+
+  const double n = static_cast<double>(panels);
+  const double factorize = (2.0 / 3.0) * n * n * n / kLuFlopsPerSecond +
+                           n * static_cast<double>(bound_segments) * images / kInfluenceEvaluationsPerSecond;
+  const double bound = static_cast<double>(bound_segments);
+  const auto step_time = [&](std::uint64_t k) {  // step k: k shed rows behind the wing
+    const double rows = static_cast<double>(wake ? k : 0);
+    const double wake_segments = rows * static_cast<double>(2 * ns + 1);
+    const double wake_nodes = wake ? (rows + 1) * static_cast<double>(ns + 1) : 0.0;
+    double evaluations = n * wake_segments * images;                              // the wake at the control points
+    if (free_wake) evaluations += wake_nodes * (wake_segments + bound) * images;  // the wake convected
+    return evaluations / kWakeEvaluationsPerSecond;
+  };
+  const bool refactorize = refactorizes_every_step(spec);
+  cost.first_step_s = factorize + step_time(0);
+  cost.last_step_s = step_time(steps - 1) + (refactorize || steps == 1 ? factorize : 0.0);
+  for (std::uint64_t k = 0; k < steps; ++k) cost.total_s += step_time(k) + (refactorize || k == 0 ? factorize : 0.0);
+  return cost;
+}
+
+void require_within_budget(const CaseSpec& spec, const RunCost& cost, const RunBudget& budget) {
+  if (cost.memory_bytes <= budget.max_memory_bytes) return;
+  throw InputError(spec.file.string(), 0,
+                   "[lattice] " + std::to_string(spec.lattice.n_chord) + " x " + std::to_string(spec.lattice.n_span) +
+                       " panels and [time] " + std::to_string(spec.time.steps) + " steps need about " +
+                       format_bytes(cost.memory_bytes) + " (the influence matrix " + format_bytes(cost.influence_bytes) +
+                       "), more than the budget of " + format_bytes(budget.max_memory_bytes) +
+                       " (--max-memory); use fewer panels or steps");
+}
+
+std::optional<std::string> slow_step_warning(const CaseSpec& spec, const RunCost& cost, const RunBudget& budget) {
+  const double slowest = std::max(cost.first_step_s, cost.last_step_s);
+  if (slowest <= budget.step_warning_s) return std::nullopt;
+  return spec.file.string() + ": a step may take about " + about_seconds(slowest) + " on one core (" +
+         std::to_string(spec.lattice.n_chord * spec.lattice.n_span) + " panels a wing, " +
+         std::to_string(spec.time.steps) + " steps); the whole run about " + about_seconds(cost.total_s);
+}
+
+std::string about_seconds(double seconds) {
+  char buf[32];
+  if (seconds < 0.01) return "0.01 s or less";
+  std::snprintf(buf, sizeof buf, seconds < 100 ? "%.2g s" : "%.0f s", seconds);
+  return buf;
+}
+
+}  // namespace flapsim
