@@ -72,7 +72,7 @@ TEST(CaseErrors, MisspeltSectionIsNamedBeforeItIsMissing) {
 
 TEST(CaseErrors, MissingRequiredKeyOrSection) {
   EXPECT_EQ(error_of(with("chord = 0.0184\n", "")),
-            "/cases/bad.toml:5: [wing] chord: missing required key (expected a positive number, m)");
+            "/cases/bad.toml:5: [wing] chord: missing required key (expected a number in [1e-06, 1000], m)");
   EXPECT_EQ(error_of(with("steps = 149", "")),
             "/cases/bad.toml:16: [time] steps: missing required key (expected steps, or cycles)");
   EXPECT_EQ(error_of(with("dt = 9.127e-4", "")),
@@ -256,8 +256,8 @@ TEST(CaseErrors, RenderKeys) {
   EXPECT_EQ(error_of(kGood + "[render]\nelevation_deg = 95\n"),
             "/cases/bad.toml:20: [render] elevation_deg: expected an angle in [-90, 90] deg, got 95");
   EXPECT_EQ(error_of(kGood + "[render]\ndistance = 0\n"),
-            "/cases/bad.toml:20: [render] distance: expected a positive number (times the distance that frames the "
-            "wings and wake), got 0");
+            "/cases/bad.toml:20: [render] distance: expected a number in [0.001, 1000] (times the distance that frames "
+            "the wings and wake), got 0");
   EXPECT_EQ(error_of(kGood + "[render]\nazimuth = 10\n"),
             "/cases/bad.toml:20: [render] unknown key 'azimuth'; expected one of 'azimuth_deg', 'camera', 'distance', "
             "'elevation_deg', 'field'");

@@ -69,11 +69,11 @@ TEST(StructureOptions, BadInputNamesFileLineAndKey) {
             "cases/run.toml:2: [structure] dofs: expected one of 'paper', 'full', got \"all\"");
   EXPECT_EQ(error_of("[structure]\nskin = 1\n"), "cases/run.toml:2: [structure] skin: expected a string, got the integer 1");
   EXPECT_EQ(error_of("[structure]\nstiffness_factor = -3.0\n"),
-            "cases/run.toml:2: [structure] stiffness_factor: expected a positive number (a factor), got -3");
+            "cases/run.toml:2: [structure] stiffness_factor: expected a number in [1e-06, 1e+06] (a factor), got -3");
   EXPECT_EQ(error_of("[structure]\nstiffness_factor = \"300\"\n"),
             "cases/run.toml:2: [structure] stiffness_factor: expected a number, got the string \"300\"");
   EXPECT_EQ(error_of("[structure]\nmodes = 2.5\n"), "cases/run.toml:2: [structure] modes: expected an integer, got the number 2.5");
-  EXPECT_EQ(error_of("[structure]\nmodes = 0\n"), "cases/run.toml:2: [structure] modes: expected an integer >= 1, got 0");
+  EXPECT_EQ(error_of("[structure]\nmodes = 0\n"), "cases/run.toml:2: [structure] modes: expected an integer in [1, 100], got 0");
   EXPECT_EQ(error_of("[structure]\nmodel = \"nowhere/model.toml\"\n"),
             "cases/run.toml:2: [structure] model: no such file 'cases/nowhere/model.toml'");
 }

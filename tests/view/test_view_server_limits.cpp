@@ -172,7 +172,7 @@ TEST(RequestHead, ScansWhatTheGateNeeds) {
   const auto h = scan_request_head("POST /events?token=ab&x=1 HTTP/1.1\r\nHost: x\r\ncontent-length: 12\r\n\r\n[]", 8192, 64);
   EXPECT_EQ(h.status, RequestHead::Status::Complete);
   EXPECT_EQ(h.content_length, 12u);
-  EXPECT_EQ(h.head_bytes, 69u);
+  EXPECT_EQ(h.head_bytes, 67u);
   EXPECT_EQ(query_value(h.target, "token"), "ab");
   EXPECT_EQ(query_value("/?tokenx=1&token=", "token"), "");
   EXPECT_FALSE(query_value("/frame", "token"));
