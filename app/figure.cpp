@@ -12,11 +12,13 @@ namespace flapsim::app {
 
 const std::vector<FigureEntry>& figure_registry() {
   static const std::vector<FigureEntry> entries = {
-      {"mesh", "Fig. 2: the structural model and the aerodynamic lattice", mesh_figure},
-      {"modes", "Fig. 3: the first four natural modes with their frequencies", modes_figure},
-      {"roots", "Fig. 4: the root angles over one wing beat", roots_figure},
-      {"wake", "Fig. 5: the wake after one wing beat, front underside view", wake_figure},
-      {"forces", "Figs. 6-8: force components, magnitude, direction; forced, free and no wake", forces_figure},
+      {.name = "mesh", .what = "Fig. 2: the structural model and the aerodynamic lattice", .scene = mesh_figure},
+      {.name = "modes", .what = "Fig. 3: the first four natural modes with their frequencies", .scene = modes_figure},
+      {.name = "roots", .what = "Fig. 4: the root angles over one wing beat", .plot = roots_figure},
+      {.name = "wake", .what = "Fig. 5: the wake after one wing beat, front underside view", .scene = wake_figure},
+      {.name = "forces",
+       .what = "Figs. 6-8: force components, magnitude, direction; forced, free and no wake",
+       .plot = forces_figure},
   };
   return entries;
 }
