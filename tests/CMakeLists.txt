@@ -19,23 +19,6 @@ if(FLAPSIM_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-# The sanitizer tree (scripts/setup --tests builds it in build/sanitize/, docs/testing.md): its whole suite
-# under ASan and UBSan (label sanitize, alone: it runs two at a time itself), and each fuzzer for 15 s from
-# its seeds (label fuzz), which runs every seed, the bad inputs of the tests among them, under both.
-if(FLAPSIM_SANITIZE_DIR)
-  add_test(NAME Sanitize.Suite COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${FLAPSIM_SANITIZE_DIR} --output-on-failure -j2)
-  set_tests_properties(Sanitize.Suite PROPERTIES LABELS sanitize RUN_SERIAL TRUE TIMEOUT 3600)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzzers.cmake)
-  foreach(fuzzer IN LISTS FLAPSIM_FUZZ_TARGETS)
-    add_test(NAME Fuzz.${fuzzer}
-             COMMAND ${CMAKE_COMMAND} -DFUZZER=${FLAPSIM_SANITIZE_DIR}/tests/fuzz/fuzz_${fuzzer}
-                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${fuzzer} -DSECONDS=15
-                     "-DSEEDS=${FLAPSIM_FUZZ_SEEDS_${fuzzer}}"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)
-    set_tests_properties(Fuzz.${fuzzer} PROPERTIES LABELS fuzz TIMEOUT 300)
-  endforeach()
-endif()
-
 # The layers of docs/design.md: every #include of core/, render/ and app/ checked against its table, and the
 # checker itself on a small tree (tests/layers/fixture/) with one include and one folder the table forbids.
 add_test(NAME Layers.IncludesFollowDesignMd

@@ -78,7 +78,7 @@ TEST(CaseErrors, MissingRequiredKeyOrSection) {
   EXPECT_EQ(error_of(with("dt = 9.127e-4", "")),
             "/cases/bad.toml:16: [time] dt: missing required key (expected dt in s, or steps_per_cycle)");
   EXPECT_EQ(error_of(with("amplitude = 0.01", "")),
-            "/cases/bad.toml:12: [motion] amplitude: missing required key (expected a number)");
+            "/cases/bad.toml:12: [motion] amplitude: missing required key (expected a number in [0, 1000], m)");
   EXPECT_EQ(error_of("[wing]\nspan = 1\nchord = 1\n[time]\ndt = 1\nsteps = 1\n"),
             "/cases/bad.toml: [flow]: missing required section");
 }

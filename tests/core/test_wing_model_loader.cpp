@@ -204,7 +204,7 @@ TEST_F(WingModelLoader, NonNumericCoordinate) {
 
 TEST_F(WingModelLoader, NonNumericNodeOfElement) {
   replace_line("elements.csv", 2, "1,beam,1,three,,,vein");
-  expect_error("elements.csv", 2, "column 'n2': expected an integer, got 'three'");
+  expect_error("elements.csv", 2, "column 'n2': expected an integer in [0, 999999999], got 'three'");
 }
 
 TEST_F(WingModelLoader, BadClampedFlag) {

@@ -16,13 +16,7 @@ constexpr int kMaxSteps = 10'000'000;  // a run preallocates its wake, one row a
 constexpr double kMinLength = 1e-6, kMaxLength = 1e3;        // m: span, chord, amplitude, core radius
 constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e4;          // m/s
 constexpr double kMinDensity = 1e-6, kMaxDensity = 1e4;      // kg/m^3
-constexpr double kMinFrequency = 1e-6, kMaxFrequency = 1e6;  // Hz
 constexpr double kMinStep = 1e-9, kMaxStep = 1e6;            // s
-
-double required_frequency(const TomlSection& s) { return s.in_range("frequency_hz", "Hz", kMinFrequency, kMaxFrequency); }
-std::optional<double> optional_frequency(const TomlSection& s) {
-  return s.optional_in_range("frequency_hz", "Hz", kMinFrequency, kMaxFrequency);
-}
 
 // An angle in (-90, 90) degrees (wind axes are undefined at 90), default 0; in rad.
 double angle_below_right(const TomlSection& s, std::string_view key) {

@@ -36,6 +36,14 @@ std::shared_ptr<const PeriodicSignal> read_angle_deg(const TomlSection& section,
                                          std::move(sin_coeffs));
 }
 
+double required_frequency(const TomlSection& section) {
+  return section.in_range("frequency_hz", "Hz", kMinFrequencyHz, kMaxFrequencyHz);
+}
+
+std::optional<double> optional_frequency(const TomlSection& section) {
+  return section.optional_in_range("frequency_hz", "Hz", kMinFrequencyHz, kMaxFrequencyHz);
+}
+
 RootAngleSignals read_root_angles(const TomlSection& section, double frequency_hz) {
   RootAngleSignals a;
   a.psi = zero_or(read_angle_deg(section, "psi_deg", frequency_hz));
@@ -51,7 +59,7 @@ KinematicsFile load_kinematics_toml(const std::filesystem::path& file) {
   KinematicsFile k;
   k.name = top.optional_string("name").value_or(file.stem().string());
   top.optional_string("source");
-  k.frequency_hz = top.positive("frequency_hz", "Hz");
+  k.frequency_hz = required_frequency(top);
   k.angles = read_root_angles(top, k.frequency_hz);
   top.reject_unknown_keys();
   return k;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,11 @@
 namespace flapsim {
 
 inline constexpr std::size_t kMaxHarmonics = 1000;  // cos and sin coefficients of one angle, at most
+inline constexpr double kMinFrequencyHz = 1e-6, kMaxFrequencyHz = 1e6;  // docs/case-format.md, Limits
+
+// `frequency_hz` of `section` (a case's [motion] or a kinematics file), in [kMinFrequencyHz, kMaxFrequencyHz].
+double required_frequency(const TomlSection& section);
+std::optional<double> optional_frequency(const TomlSection& section);
 
 // One angle, `key` of `section`: a number (constant, degrees) or a table `mean`, `cos`, `sin` (degrees):
 // value(t) = mean + sum_k (k up to kMaxHarmonics) [cos[k-1] cos(2 pi k f t) + sin[k-1] sin(2 pi k f t)]. nullptr if absent.
