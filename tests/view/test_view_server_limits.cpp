@@ -43,13 +43,17 @@ class RawClient {
     return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size());
   }
   // Everything the server sends until it closes the connection or `deadline` passes; `closed` says which.
+  // What had come by the deadline is read even when the deadline is past on the call.
   std::string receive_until_closed(Clock::time_point deadline, bool& closed) const {
     std::string got;
     closed = false;
-    while (Clock::now() < deadline) {
+    for (;;) {
       pollfd p{fd_, POLLIN, 0};
       const auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now()).count();
-      if (::poll(&p, 1, static_cast<int>(std::max<long long>(left, 0))) <= 0) continue;
+      if (::poll(&p, 1, static_cast<int>(std::max<long long>(left, 0))) <= 0) {
+        if (Clock::now() >= deadline) break;
+        continue;
+      }
       char buffer[4096];
       const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
       if (n <= 0) {
