@@ -51,8 +51,8 @@ struct ServerLimits {
   std::size_t max_body_bytes = 64 * 1024;
   std::size_t max_events = 1024;  // per request
   std::size_t max_head_bytes = 8 * 1024;
-  // From a connection's accept (or the end of its last answer, kept alive) to its whole request received;
-  // past it the connection is closed, with 408 if part of a request came.
+  // From a connection's accept to its whole request received (one request a connection); past it the
+  // connection is closed, with 408 if part of a request came.
   std::chrono::milliseconds request_deadline{2000};
   std::chrono::milliseconds write_deadline{5000};  // to send one answer
   std::chrono::milliseconds long_poll{2000};       // GET /frame waits this long for a newer frame
