@@ -15,6 +15,8 @@ namespace flapsim {
 
 inline constexpr EnumNames<DofSet, 2> kDofSetNames{{{"paper", DofSet::Paper}, {"full", DofSet::Full}}};
 
+inline constexpr int kMaxModes = 100;  // a bound on `modes`
+
 struct StructureOptions {
   std::filesystem::path model;  // the model.toml; empty means the shipped moth (assets/moth/model.toml)
   DofSet dofs = DofSet::Paper;
