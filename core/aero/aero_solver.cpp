@@ -845,6 +845,7 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
     o.wake_circulation.assign(wake, wake + s.wake_rows * s.n_span);
     o.loads = image ? solution_.image_loads[w] : ws.loads;
   }
+  out.particles = particles();
 }
 
 double AeroSolver::work(double t0, double t1) const {

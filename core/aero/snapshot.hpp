@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/aero/loads.hpp"
+#include "core/aero/particles/particle_field.hpp"
 #include "core/common/types.hpp"
 
 namespace flapsim {
@@ -51,6 +52,8 @@ struct AeroSnapshot {
   double time = 0;  // s
   int step = 0;
   std::vector<WingSnapshot> wings;  // the real wings, then (symmetric) their images in the same order
+  ParticleField particles;          // of the particle wake (none for the other wake models), in {i}; with
+                                    // mirror-image wings their images (mirror_images()) are in the flow too
   TotalLoads totals;
 };
 

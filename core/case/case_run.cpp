@@ -27,6 +27,13 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   c.shed_fraction = spec.wake.shed_fraction;
   c.core_radius = default_core_radius(model.lattice);
   c.wake_core_radius = spec.wake.core_radius;  // 0: the solver's default
+  c.lattice_rows = spec.wake.lattice_rows;
+  c.viscosity = spec.wake.viscosity;
+  c.tree_theta = spec.wake.tree_theta;
+  c.particle_spacing = spec.wake.particle_spacing;  // 0: the solver's default, likewise below
+  c.particle_core = spec.wake.particle_core;
+  c.particle_removal_distance = spec.wake.removal_distance;
+  c.core_growth = spec.wake.core_growth;
   c.reference_area = model.reference_area();
   return c;
 }
@@ -57,6 +64,18 @@ WingBeatRow CaseRun::wing_beat_row(const AeroSolution& s) const {
   if (wing_mass_) {
     const Vec3 right = rigid_inertial_force(wing_mass_->mass, {wing_mass_->x_cg, wing_mass_->y_cg}, s.wings.front().pose);
     r.inertial = spec_.wing.symmetric ? Vec3(2 * right.x(), 0.0, 2 * right.z()) : right;  // the image: y -> -y
+  }
+  return r;
+}
+
+ParticleWakeReport CaseRun::particle_wake_report(const std::vector<Vec3>& impulse, const RunSummary& summary) const {
+  const AeroConfig& c = solver_->config();
+  ParticleWakeReport r{c.lattice_rows, c.tree_theta, c.viscosity, solver_->particle_summary()};
+  const std::size_t first = statistics_window_start(impulse.size(), summary.period, summary.dt);
+  if (first < impulse.size()) {
+    r.window_first_step = summary.rows[first].step;
+    r.window_last_step = summary.rows.back().step;
+    r.impulse_change = impulse.back() - impulse[first];
   }
   return r;
 }
@@ -129,6 +148,7 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
     summary.outputs.push_back("wing_beat.csv");
   }
   std::vector<WingBeatRow> beat_rows;
+  std::vector<Vec3> particle_impulse;  // of each step's snapshot, with the particle wake
   std::optional<SnapshotWriter> frames;
   std::string first_nonconvergence;
   fault_step_ = options.fault_step;
@@ -148,6 +168,7 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
       }
       summary.rows.push_back(step.forces);
       beat_rows.push_back(step.beat);
+      if (spec_.wake.model == WakeModel::particles) particle_impulse.push_back(linear_impulse(step.snapshot.particles));
       if (options.on_snapshot) options.on_snapshot(step.snapshot);
       if (options.on_step) options.on_step(step.index + 1);
       return true;
@@ -164,6 +185,7 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
       summary.warnings.push_back(std::to_string(summary.wing_beat->nonconverged_steps) +
                                  " steps did not converge; the first: " + first_nonconvergence);
   }
+  if (spec_.wake.model == WakeModel::particles) summary.particle_wake = particle_wake_report(particle_impulse, summary);
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.outputs.push_back("summary.json");
   write_summary_json(out.file("summary.json"), summary);

@@ -67,6 +67,8 @@ class CaseRun {
 
  private:
   WingBeatRow wing_beat_row(const AeroSolution& solution) const;
+  // summary.json's "particle_wake" from the particles' linear impulse at each step done.
+  ParticleWakeReport particle_wake_report(const std::vector<Vec3>& impulse, const RunSummary& summary) const;
 
   CaseSpec spec_;
   CaseModel model_;

@@ -80,6 +80,14 @@ struct WakeSpec {
   double core_radius = 0.0;   // vortex core radius of the wake behind the shed row, m; 0: the default
                               // (AeroConfig::wake_core_radius; the bound rings keep their own default)
   double shed_fraction = 0.25;  // newest shed vortex this fraction of U dt behind the trailing edge (Katz & Plotkin)
+  // The particle wake and the viscous cores; each defaults to AeroConfig's (core/aero/aero_config.hpp).
+  int lattice_rows = 4;            // model = "particles": wake rows kept as a free lattice, >= 1
+  double viscosity = 1.5e-5;       // kinematic, m^2/s, >= 0: particle core spreading, the lattice's core growth
+  double tree_theta = 0.5;         // model = "particles": opening angle of the tree code, (0, 1]
+  double particle_spacing = 0.0;   // model = "particles", m; 0: the median panel's shorter mid-line
+  double particle_core = 0.0;      // model = "particles": a new particle's sigma, m; 0: 1.5 spacings
+  double removal_distance = 0.0;   // model = "particles": particles this far from every wing go, m; 0: one span
+  bool core_growth = false;        // the lattice wake's cores grow with age (Squire)
 };
 
 // [time], resolved: dt from `dt` or the period / `steps_per_cycle`, steps from `steps` or `cycles`.

@@ -77,6 +77,33 @@ std::vector<double> placement_values(const WingPlacement& p) {
   return v;
 }
 
+// The particle wake as three arrays: positions and strengths (n, 3), cores (n); none without particles.
+void add_particles(const ParticleField& p, SnapshotFrame& f) {
+  if (p.size() == 0) return;
+  const auto n = static_cast<std::uint32_t>(p.size());
+  SnapshotArray position{"particles.position", SnapshotType::Float32, {n, 3}, {}},
+      alpha{"particles.alpha", SnapshotType::Float32, {n, 3}, {}};
+  for (int k = 0; k < p.size(); ++k) {
+    position.values.insert(position.values.end(), {p.x[k], p.y[k], p.z[k]});
+    alpha.values.insert(alpha.values.end(), {p.ax[k], p.ay[k], p.az[k]});
+  }
+  f.arrays.push_back(std::move(position));
+  f.arrays.push_back(std::move(alpha));
+  f.arrays.push_back({"particles.sigma", SnapshotType::Float32, {n}, p.sigma});
+}
+
+ParticleField particles_of(const SnapshotFrame& f) {
+  ParticleField p;
+  const SnapshotArray* sigma = f.find("particles.sigma");
+  if (!sigma) return p;
+  const std::size_t n = sigma->values.size();
+  const std::vector<double>& x = values(f, "particles.position", 3 * n);
+  const std::vector<double>& a = values(f, "particles.alpha", 3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    p.add({x[3 * k], x[3 * k + 1], x[3 * k + 2]}, {a[3 * k], a[3 * k + 1], a[3 * k + 2]}, sigma->values[k]);
+  return p;
+}
+
 WingPlacement placement_of(const std::vector<double>& v) {
   WingPlacement p;
   for (int r = 0; r < 3; ++r) p.T_ia.row(r) << v[3 * r], v[3 * r + 1], v[3 * r + 2];
@@ -118,6 +145,7 @@ SnapshotFrame aero_frame(const AeroSnapshot& s) {
     f.arrays.push_back(exact(wing_key(k, "moment"), xyz(w.loads.moment_i)));
     f.arrays.push_back(exact(wing_key(k, "power"), {w.loads.power}));
   }
+  add_particles(s.particles, f);
   const TotalLoads& t = s.totals;
   f.arrays.push_back(exact("force", xyz(t.force_i)));
   f.arrays.push_back(exact("moment", xyz(t.moment_i)));
@@ -160,6 +188,7 @@ AeroSnapshot aero_snapshot(const SnapshotFrame& f, const nlohmann::json& metadat
     w.loads.moment_i = to_vec(values(f, wing_key(k, "moment"), 3));
     w.loads.power = values(f, wing_key(k, "power"), 1)[0];
   }
+  s.particles = particles_of(f);
   TotalLoads& t = s.totals;
   t.force_i = to_vec(values(f, "force", 3));
   t.moment_i = to_vec(values(f, "moment", 3));

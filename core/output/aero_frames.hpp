@@ -20,7 +20,8 @@ SnapshotFrame aero_frame(const AeroSnapshot& snapshot);
 
 // The inverse of aero_frame() given the file's metadata: geometry, circulation, Delta Cp and the wake of
 // every wing, its placement, structure and node displacement (each left at its default when a file
-// written before them lacks it), each wing's force_i, moment_i and power, and the totals (force_i,
+// written before them lacks it), the particles (none if the frame has no particles.* arrays), each
+// wing's force_i, moment_i and power, and the totals (force_i,
 // moment_i, lift, drag, side, CL, CD, CY, power). Throws InputError naming the array if one is missing
 // or misshapen.
 AeroSnapshot aero_snapshot(const SnapshotFrame& frame, const nlohmann::json& metadata);

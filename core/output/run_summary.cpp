@@ -58,6 +58,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   j["mean"] = mean;
   j["rms"] = rms;
   if (run.wing_beat) j["wing_beat"] = wing_beat_json(*run.wing_beat);
+  if (run.particle_wake) j["particle_wake"] = particle_wake_json(*run.particle_wake);
   j["outputs"] = run.outputs;
   return j;
 }

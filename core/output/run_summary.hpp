@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/output/force_row.hpp"
+#include "core/output/particle_wake_report.hpp"
 
 namespace flapsim {
 
@@ -33,6 +34,7 @@ struct RunSummary {
   std::vector<std::string> outputs;  // the files written into the output directory
   std::vector<ForceRow> rows;  // the steps done
   std::optional<WingBeatSummary> wing_beat;  // root-angle motions: the last wing beat (core/output/wing_beat.hpp)
+  std::optional<ParticleWakeReport> particle_wake;  // wake model particles (core/output/particle_wake_report.hpp)
 };
 
 // Rows [first, rows) the statistics cover: the last round(period / dt) rows (all if fewer), or only the

@@ -1,5 +1,6 @@
 #include "core/output/vtk_export.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/aero/structure_positions.hpp"
@@ -63,6 +64,26 @@ PolyData wake_lattices(const AeroSnapshot& snapshot) {
     for (int i = 0; i < w.wake_rows; ++i) row.values.insert(row.values.end(), w.n_span, double(i));
   }
   data.cell_data = {std::move(circulation), std::move(wing), std::move(row)};
+  return data;
+}
+
+PolyData particle_points(const AeroSnapshot& snapshot) {
+  PolyData data;
+  VtpArray alpha{"alpha", 3}, sigma{"sigma"}, omega{"omega"}, image{"image", 1, true};
+  const bool mirrored = std::any_of(snapshot.wings.begin(), snapshot.wings.end(), [](const WingSnapshot& w) { return w.image; });
+  for (const bool images : {false, true}) {
+    if (images && !mirrored) break;
+    const ParticleField f = images ? mirror_images(snapshot.particles) : snapshot.particles;
+    for (int p = 0; p < f.size(); ++p) {
+      data.verts.push_back(static_cast<int>(data.points.size()));
+      data.points.push_back(f.position(p));
+      alpha.values.insert(alpha.values.end(), {f.ax[p], f.ay[p], f.az[p]});
+    }
+    append(sigma.values, f.sigma);
+    append(omega.values, core_vorticity(f));
+    image.values.insert(image.values.end(), f.size(), images ? 1.0 : 0.0);
+  }
+  data.point_data = {std::move(alpha), std::move(sigma), std::move(omega), std::move(image)};
   return data;
 }
 
@@ -132,6 +153,10 @@ int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& o
     if (const PolyData veins = wing_structures(snapshot); !veins.points.empty()) {
       write_vtp(veins, out.file("vtk/veins_" + number + ".vtp"));
       entries.push_back({snapshot.time, 2, "veins_" + number + ".vtp"});
+    }
+    if (snapshot.particles.size() > 0) {
+      write_vtp(particle_points(snapshot), out.file("vtk/particles_" + number + ".vtp"));
+      entries.push_back({snapshot.time, 3, "particles_" + number + ".vtp"});
     }
   }
   write_pvd(entries, out.file("vtk/run.pvd"));

@@ -4,7 +4,9 @@
 //   wake_NNNNN.vtp   every wing's wake lattice (quads; cell data circulation, wing, wake_row)
 //   veins_NNNNN.vtp  with a structure: every wing's structural nodes (vertices; point data displacement)
 //                    and veins (lines) where they are at step NNNNN, deflected and moved with the wing
-//   run.pvd          the time index: the files of each step, parts 0, 1 (and 2), at its time t
+//   particles_NNNNN.vtp  with the particle wake: its particles and their mirror images (vertices; point
+//                    data alpha, sigma, omega = the core vorticity |alpha| / ((2 pi)^(3/2) sigma^3), image)
+//   run.pvd          the time index: the files of each step, parts 0, 1 (and 2, 3), at its time t
 //   structure.vtp    the structural wing model at rest in wing axes {a}, when the case has one
 // Positions in {i}, m (structure: {a}). Quads go (i, j), (i+1, j), (i+1, j+1), (i, j+1) over the lattice
 // rows i (chordwise, aft) and columns j (spanwise, from the root): their normal is +z_a on the right wing
@@ -22,6 +24,7 @@ namespace flapsim {
 
 PolyData wing_surfaces(const AeroSnapshot& snapshot);
 PolyData wake_lattices(const AeroSnapshot& snapshot);
+PolyData particle_points(const AeroSnapshot& snapshot);  // empty without particles
 // Nodes as vertices (cell data clamped), beams as lines and skin elements as polygons (cell data section:
 // the element's beam or skin section index, element_id: its id in the files).
 PolyData structure_mesh(const WingModel& model);
@@ -29,7 +32,8 @@ PolyData structure_mesh(const WingModel& model);
 // displacement, m, in {a} (0 where the wing's nodes are at rest), cell data wing. Empty if no wing has one.
 PolyData wing_structures(const AeroSnapshot& snapshot);
 
-// Writes vtk/frame_*.vtp, vtk/wake_*.vtp, vtk/veins_*.vtp (with a structure) and vtk/run.pvd of every frame of `snapshots_bin` into `out`
+// Writes vtk/frame_*.vtp, vtk/wake_*.vtp, vtk/veins_*.vtp (with a structure), vtk/particles_*.vtp (with
+// particles) and vtk/run.pvd of every frame of `snapshots_bin` into `out`
 // (not committed) and returns the number of frames. Throws InputError naming the file if it is not a
 // snapshot file or holds no complete frame.
 int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& out);

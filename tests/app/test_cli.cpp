@@ -157,6 +157,12 @@ std::vector<BadInput> bad_inputs() {
       {"steps", "steps = 12", "steps = 0", "", "", "case", "[time] steps: expected an integer >= 1, got 0"},
       {"chordwise", "chordwise = 2", "chordwise = 0", "", "", "case", "[lattice] chordwise: expected an integer >= 1, got 0"},
       {"spanwise", "spanwise = 3", "spanwise = 0", "", "", "case", "[lattice] spanwise: expected an integer >= 1, got 0"},
+      {"viscosity", "model = \"free\"", "model = \"particles\"\nviscosity = -1e-5", "", "", "case",
+       "[wake] viscosity: expected a non-negative number (kinematic viscosity, m^2/s), got -1e-05"},
+      {"tree_theta", "model = \"free\"", "model = \"particles\"\ntree_theta = 1.5", "", "", "case",
+       "[wake] tree_theta: expected an opening angle in (0, 1], got 1.5"},
+      {"lattice_rows", "model = \"free\"", "model = \"particles\"\nlattice_rows = 0", "", "", "case",
+       "[wake] lattice_rows: expected an integer >= 1, got 0"},
       {"dt_and_steps_per_cycle", "steps_per_cycle = 8", "steps_per_cycle = 8\ndt = 0.01", "", "", "case",
        "[time] steps_per_cycle: give either dt or steps_per_cycle, not both"},
       {"csv_time_back", "kind = \"heave\"\nfrequency_hz = 8.0\namplitude = 0.01", root_angles_csv,
@@ -373,6 +379,58 @@ TEST_F(Cli, RunVtkWritesAFramePerStepWithTheRun) {
   EXPECT_FALSE(fs::exists(out / "vtk" / "structure.vtp"));  // a rectangle has no structural model
   const std::string pvd = read_all(out / "vtk" / "run.pvd");
   EXPECT_EQ(std::count(pvd.begin(), pvd.end(), '\n'), 5 + 2 * 4) << pvd;  // 5 lines of XML around 2 per step
+}
+
+// kTiny with the particle wake: one lattice row, so the rows shed from step 2 on are particles.
+std::string tiny_particles(const std::string& more_keys = "") {
+  std::string text = kTiny;
+  const std::string from = "model = \"free\"";
+  return text.replace(text.find(from), from.size(), "model = \"particles\"\nlattice_rows = 1\n" + more_keys);
+}
+
+TEST_F(Cli, ParticleWakeRunReportsItsParticlesInTheSnapshotsSummaryAndVtk) {
+  const fs::path case_file = write("tiny.toml", tiny_particles()), out = dir() / "particles";
+  const Result r = flapsim("run '" + case_file.string() + "' -q --vtk -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const flapsim::SnapshotReader frames(out / "snapshots.bin");
+  ASSERT_EQ(frames.frames(), 12u);
+  const auto last = frames.frame(11);
+  ASSERT_NE(last.find("particles.sigma"), nullptr);
+  const std::size_t n = last.find("particles.sigma")->values.size();
+  EXPECT_GT(n, 0u);
+  EXPECT_EQ(last.find("wing0.wake_nodes")->dims, (std::vector<std::uint32_t>{2, 4, 3}));  // the shed row + 1 row
+  const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
+  const auto& p = j["particle_wake"];
+  EXPECT_EQ(p["lattice_rows"], 1);
+  EXPECT_EQ(p["tree_theta"], 0.5);
+  EXPECT_EQ(p["viscosity"], 1.5e-5);
+  EXPECT_GE(p["particles"].get<std::size_t>(), n);  // the last step's commit converts one row more
+  EXPECT_EQ(p["impulse_change"]["first_step"], 4);  // the statistics window: the last cycle
+  EXPECT_EQ(p["impulse_change"]["last_step"], 11);
+  for (const char* v : {"total_vorticity", "vorticity_drift", "linear_impulse"}) EXPECT_EQ(p[v].size(), 3u) << v;
+  EXPECT_GT(p["pair_evaluations"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_00011.vtp"));
+  EXPECT_FALSE(fs::exists(out / "vtk" / "particles_00000.vtp"));  // no particles yet at the start
+}
+
+// A wind of 5 cm/s past a wing heaving at 0.5 m/s piles the shed rows up a millimetre apart, and particles
+// of a hundredth of a millimetre's core there induce speeds far above 100 U: the particle wake blows up.
+TEST_F(Cli, ParticleBlowUpExitsThreeNamingTheStepAndKeepsTheStepsBeforeIt) {
+  std::string text = tiny_particles("particle_core = 1e-5\nviscosity = 0\n");
+  text.replace(text.find("speed = 5.0"), 11, "speed = 0.05");
+  const fs::path case_file = write("tiny.toml", text), out = dir() / "blown";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 3);
+  const auto err = lines_of(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_EQ(err[0].rfind("flapsim: numerical error: step ", 0), 0u) << err[0];
+  EXPECT_NE(err[0].find("particle wake blow-up"), std::string::npos) << err[0];
+  const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
+  EXPECT_EQ(j["status"], "numerical_error");
+  const int done = j["steps_completed"].get<int>();
+  EXPECT_NE(err[0].find("step " + std::to_string(done) + " ("), std::string::npos) << err[0];  // the step that failed
+  EXPECT_EQ(lines_of(read_all(out / "forces.csv")).size(), static_cast<std::size_t>(done) + 1);
+  EXPECT_EQ(flapsim::SnapshotReader(out / "snapshots.bin").frames(), static_cast<std::size_t>(done));
 }
 
 TEST_F(Cli, RunVtkWithoutSnapshotsExitsTwoBeforeAnyWork) {

@@ -225,6 +225,46 @@ TEST(CaseErrors, RenderDefaultsAndOverrides) {
   EXPECT_DOUBLE_EQ(angle.camera->elevation, 25 * M_PI / 180);
 }
 
+// docs/case-format.md, [wake]: the particle wake's keys, their ranges and the model they need.
+TEST(CaseErrors, ParticleWakeKeys) {
+  const std::string particles = kGood + "[wake]\nmodel = \"particles\"\n";
+  EXPECT_EQ(error_of(particles + "viscosity = -1e-5\n"),
+            "/cases/bad.toml:21: [wake] viscosity: expected a non-negative number (kinematic viscosity, m^2/s), got "
+            "-1e-05");
+  for (const char* theta : {"0", "1.5", "-0.5"})
+    EXPECT_EQ(error_of(particles + "tree_theta = " + theta + "\n"),
+              std::string("/cases/bad.toml:21: [wake] tree_theta: expected an opening angle in (0, 1], got ") + theta);
+  EXPECT_EQ(error_of(particles + "lattice_rows = 0\n"),
+            "/cases/bad.toml:21: [wake] lattice_rows: expected an integer >= 1, got 0");
+  EXPECT_EQ(error_of(particles + "particle_core = 0\n"),
+            "/cases/bad.toml:21: [wake] particle_core: expected a positive number (m), got 0");
+  EXPECT_EQ(error_of(kGood + "[wake]\nmodel = \"free\"\nlattice_rows = 3\n"),
+            "/cases/bad.toml:21: [wake] lattice_rows: needs model = \"particles\"");
+  EXPECT_EQ(error_of(kGood + "[wake]\nmodel = \"none\"\ncore_growth = true\n"),
+            "/cases/bad.toml:21: [wake] core_growth: needs a wake (model is \"none\")");
+}
+
+TEST(CaseErrors, ParticleWakeDefaultsAndValues) {
+  const WakeSpec none = parse_case(kGood, "/cases/good.toml").wake;
+  const AeroConfig defaults;  // the case's defaults are the solver's
+  EXPECT_EQ(none.lattice_rows, defaults.lattice_rows);
+  EXPECT_EQ(none.viscosity, defaults.viscosity);
+  EXPECT_EQ(none.tree_theta, defaults.tree_theta);
+  EXPECT_EQ(none.core_growth, defaults.core_growth);
+  const WakeSpec w = parse_case(kGood + "[wake]\nmodel = \"particles\"\nlattice_rows = 2\nviscosity = 0\n"
+                                        "tree_theta = 1\nparticle_spacing = 0.002\nparticle_core = 0.004\n"
+                                        "removal_distance = 0.3\ncore_growth = true\n",
+                                "/cases/good.toml").wake;
+  EXPECT_EQ(w.model, WakeModel::particles);
+  EXPECT_EQ(w.lattice_rows, 2);
+  EXPECT_EQ(w.viscosity, 0.0);
+  EXPECT_EQ(w.tree_theta, 1.0);
+  EXPECT_EQ(w.particle_spacing, 0.002);
+  EXPECT_EQ(w.particle_core, 0.004);
+  EXPECT_EQ(w.removal_distance, 0.3);
+  EXPECT_TRUE(w.core_growth);
+}
+
 TEST(CaseErrors, FreeWingNeedsARootDrive) {
   EXPECT_EQ(error_of(coupled("wing = \"free\"")),
             "/cases/bad.toml:22: [coupling] wing: a free wing is driven at the root: [motion] kind must be \"root_angles\"");

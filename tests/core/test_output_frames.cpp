@@ -92,6 +92,27 @@ TEST(AeroFrames, SnapshotRoundTripsThroughTheFile) {
   EXPECT_EQ(out.totals.power, in.totals.power);
 }
 
+TEST(AeroFrames, ParticlesRoundTripAndAreAbsentWithoutAny) {
+  AeroSnapshot in = snapshot();
+  EXPECT_EQ(aero_frame(in).find("particles.sigma"), nullptr);  // the lattice wakes write no particle arrays
+  in.particles.add(Vec3(0.5, 0.25, -1.0), Vec3(1e-6, -2e-6, 0.5e-6), 0.004);
+  in.particles.add(Vec3(1.5, -0.75, 2.0), Vec3(0, 0, -3e-6), 0.008);
+  const SnapshotFrame f = aero_frame(in);
+  EXPECT_EQ(f.find("particles.position")->dims, (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(f.find("particles.alpha")->dims, (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(f.find("particles.sigma")->dims, (std::vector<std::uint32_t>{2}));
+  const AeroSnapshot out = aero_snapshot(f, aero_frames_metadata(in, "tiny", 0.015625, 12));
+  ASSERT_EQ(out.particles.size(), 2);
+  EXPECT_EQ(out.particles.x, in.particles.x);  // exact in float32
+  EXPECT_EQ(out.particles.z, in.particles.z);
+  EXPECT_EQ(out.particles.az, in.particles.az);
+  for (int p = 0; p < 2; ++p) {
+    EXPECT_FLOAT_EQ(out.particles.ax[p], in.particles.ax[p]);
+    EXPECT_FLOAT_EQ(out.particles.ay[p], in.particles.ay[p]);
+    EXPECT_FLOAT_EQ(out.particles.sigma[p], in.particles.sigma[p]);
+  }
+}
+
 // The right wing and its image with a two-node, one-vein structure, the right wing displaced and placed.
 AeroSnapshot with_structure() {
   AeroSnapshot s = snapshot();

@@ -3,6 +3,7 @@
 // hand-made snapshot with known values and for a small case run converted from its snapshots.bin.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -198,6 +199,30 @@ TEST(VtkExport, ArraysOfTheWrongLengthAreRefused) {
   s.wings[1].delta_cp.pop_back();
   testing::ScratchDir dir;
   EXPECT_THROW(write_vtp(wing_surfaces(s), dir.path() / "bad.vtp"), std::invalid_argument);
+}
+
+TEST(VtkExport, ParticlesAreVerticesWithTheirImages) {
+  AeroSnapshot s = flat_pair();
+  EXPECT_TRUE(particle_points(s).points.empty());
+  s.particles.add(Vec3(0.5, 0.25, 0.125), Vec3(0, 2e-6, 0), 0.01);
+  s.particles.add(Vec3(0.75, 0.5, -0.125), Vec3(3e-6, 0, 4e-6), 0.02);
+  const PolyData d = particle_points(s);
+  ASSERT_EQ(d.points.size(), 4u);  // the pair's two particles, then their mirror images
+  EXPECT_EQ(d.verts, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(d.points[3], Vec3(0.75, -0.5, -0.125));
+  ASSERT_EQ(d.point_data.size(), 4u);
+  EXPECT_EQ(d.point_data[0].name, "alpha");
+  // The image of alpha is -M alpha (a reflection reverses the rotation): (-ax, ay, -az).
+  EXPECT_EQ(d.point_data[0].values, (std::vector<double>{0, 2e-6, 0, 3e-6, 0, 4e-6, 0, 2e-6, 0, -3e-6, 0, -4e-6}));
+  EXPECT_EQ(d.point_data[1].values, (std::vector<double>{0.01, 0.02, 0.01, 0.02}));
+  // omega: a Gaussian blob's peak vorticity |alpha| / ((2 pi)^(3/2) sigma^3) (gaussian_blob.hpp's zeta(0)).
+  const double peak = 5e-6 / (std::pow(2 * M_PI, 1.5) * 0.02 * 0.02 * 0.02);
+  EXPECT_NEAR(d.point_data[2].values[1], peak, 1e-12 * peak);
+  EXPECT_NEAR(d.point_data[2].values[3], peak, 1e-12 * peak);
+  EXPECT_EQ(d.point_data[3].values, (std::vector<double>{0, 0, 1, 1}));
+  testing::ScratchDir dir;
+  write_vtp(d, dir.path() / "p.vtp");
+  EXPECT_EQ(piece_count(read_text(dir.path() / "p.vtp"), "NumberOfVerts"), 4);
 }
 
 // A small fixed case: a rectangular pair, 3 x 4 panels, prescribed wake, 5 steps.

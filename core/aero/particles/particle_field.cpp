@@ -1,5 +1,7 @@
 #include "core/aero/particles/particle_field.hpp"
 
+#include "core/aero/particles/gaussian_blob.hpp"
+
 namespace flapsim {
 
 void ParticleField::add(const Vec3& position, const Vec3& alpha, double core) {
@@ -33,6 +35,20 @@ Vec3 linear_impulse(const ParticleField& f) {
   Vec3 sum = Vec3::Zero();
   for (int p = 0; p < f.size(); ++p) sum += f.position(p).cross(f.strength(p));
   return 0.5 * sum;
+}
+
+ParticleField mirror_images(const ParticleField& f) {
+  ParticleField m = f;
+  for (double& v : m.y) v = -v;
+  for (double& v : m.ax) v = -v;
+  for (double& v : m.az) v = -v;
+  return m;
+}
+
+std::vector<double> core_vorticity(const ParticleField& f) {
+  std::vector<double> omega(f.size());
+  for (int p = 0; p < f.size(); ++p) omega[p] = f.strength(p).norm() * blob_constants(f.sigma[p]).z0;
+  return omega;
 }
 
 }  // namespace flapsim

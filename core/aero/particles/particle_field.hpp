@@ -26,6 +26,13 @@ struct ParticleField {
 Vec3 total_vorticity(const ParticleField& field);  // sum alpha, m^3/s
 Vec3 linear_impulse(const ParticleField& field);   // 1/2 sum x x alpha, m^4/s
 
+// The field's mirror images (y -> -y) as the flow sees them (tree_sum.hpp: u_image(P) = M u(M P)): a
+// reflection reverses the sense of rotation, so alpha_image = -M alpha = (-ax, ay, -az).
+ParticleField mirror_images(const ParticleField& field);
+// Each particle's own vorticity at its centre, |alpha_p| zeta_p(0) = |alpha_p| / ((2 pi)^(3/2) sigma_p^3)
+// (gaussian_blob.hpp), 1/s, (n): what a picture colours a particle by.
+std::vector<double> core_vorticity(const ParticleField& field);
+
 // Keeps the entries of `values` whose `keep` entry is nonzero, in their order.
 void keep_entries(std::vector<double>& values, std::span<const char> keep);
 

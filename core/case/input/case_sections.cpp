@@ -169,6 +169,19 @@ WakeSpec parse_wake_section(const TomlSection& s) {
   w.shed_fraction = s.optional_positive("shed_fraction", "fraction of U dt").value_or(w.shed_fraction);
   if (w.shed_fraction > 1.0)
     s.fail("shed_fraction", "expected a fraction of U dt in (0, 1], got " + format_number(w.shed_fraction));
+  const bool particles = w.model == WakeModel::particles;
+  for (const char* key : {"lattice_rows", "tree_theta", "particle_spacing", "particle_core", "removal_distance"})
+    if (s.has(key) && !particles) s.fail(key, "needs model = \"particles\"");
+  if (s.has("core_growth") && w.model == WakeModel::none) s.fail("core_growth", "needs a wake (model is \"none\")");
+  w.lattice_rows = static_cast<int>(s.optional_at_least("lattice_rows", 1).value_or(w.lattice_rows));
+  if (s.has("viscosity")) w.viscosity = non_negative(s, "viscosity", "kinematic viscosity, m^2/s");
+  w.tree_theta = s.number_or("tree_theta", w.tree_theta);
+  if (!(w.tree_theta > 0 && w.tree_theta <= 1))
+    s.fail("tree_theta", "expected an opening angle in (0, 1], got " + format_number(w.tree_theta));
+  w.particle_spacing = s.optional_positive("particle_spacing", "m").value_or(w.particle_spacing);
+  w.particle_core = s.optional_positive("particle_core", "m").value_or(w.particle_core);
+  w.removal_distance = s.optional_positive("removal_distance", "m").value_or(w.removal_distance);
+  w.core_growth = s.boolean_or("core_growth", w.core_growth);
   s.reject_unknown_keys();
   return w;
 }
