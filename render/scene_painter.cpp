@@ -36,6 +36,7 @@ bool opaque(const scene::Scene& s, std::size_t triangle) {
 constexpr std::initializer_list<int> kMeshLayout = {3, 3, 4};        // position, normal, colour
 constexpr std::initializer_list<int> kSegmentLayout = {3, 3, 2, 4, 1};  // from, to, corner, colour, width
 constexpr std::initializer_list<int> kPointLayout = {3, 2, 4, 1, 1};    // centre, corner, colour, size, marker
+constexpr std::initializer_list<int> kSphereLayout = {3, 2, 4, 1};      // centre, corner, colour, radius
 
 constexpr int floats(std::initializer_list<int> layout) {
   int n = 0;
@@ -68,13 +69,15 @@ ScenePainter::ScenePainter()
     : mesh_("mesh", shaders::kMeshVertex, shaders::kMeshFragment),
       segments_("segments", shaders::kSegmentVertex, shaders::kSegmentFragment),
       points_("points", shaders::kPointVertex, shaders::kPointFragment),
+      spheres_("spheres", shaders::kSphereVertex, shaders::kSphereFragment),
       quad_indices_(make_buffer()),
       mesh_batch_(make_batch(kMeshLayout, 0)),
       segment_batch_(make_batch(kSegmentLayout, quad_indices_)),
-      point_batch_(make_batch(kPointLayout, quad_indices_)) {}
+      point_batch_(make_batch(kPointLayout, quad_indices_)),
+      sphere_batch_(make_batch(kSphereLayout, quad_indices_)) {}
 
 ScenePainter::~ScenePainter() {
-  for (const Batch& b : {mesh_batch_, segment_batch_, point_batch_}) {
+  for (const Batch& b : {mesh_batch_, segment_batch_, point_batch_, sphere_batch_}) {
     glDeleteBuffers(1, &b.buffer);
     glDeleteVertexArrays(1, &b.vertex_array);
   }
@@ -132,6 +135,8 @@ void ScenePainter::draw(const scene::Scene& scene, const ViewTransform& view, in
   glUniform3f(mesh_.uniform("u_towards_camera"), float(l.x()), float(l.y()), float(l.z()));
   glDepthMask(GL_TRUE);
   draw_triangles(scene, false);
+  draw_spheres(scene, vp_matrix, l);
+  mesh_.use();
   glDepthMask(GL_FALSE);
   draw_triangles(scene, true);
 
@@ -161,6 +166,26 @@ void ScenePainter::draw_triangles(const scene::Scene& scene, bool translucent) {
     }
   }
   upload_and_draw_triangles(mesh_batch_, floats(kMeshLayout));
+}
+
+void ScenePainter::draw_spheres(const scene::Scene& scene, const Eigen::Matrix4f& view_projection, const Vec3& towards_camera) {
+  if (scene.spheres.empty()) return;
+  const scene::Camera& c = scene.camera;
+  const Vec3 right = (c.target - c.eye).cross(c.up).normalized(), up = towards_camera.cross(right);
+  spheres_.use();
+  glUniformMatrix4fv(spheres_.uniform("u_view_projection"), 1, GL_FALSE, view_projection.data());
+  for (const auto& [name, v] : {std::pair{"u_right", right}, std::pair{"u_up", up}, std::pair{"u_towards_camera", towards_camera}})
+    glUniform3f(spheres_.uniform(name), float(v.x()), float(v.y()), float(v.z()));
+  staging_.clear();
+  for (const scene::Sphere& s : scene.spheres) {
+    for (const auto& corner : kQuadCorners) {
+      push(staging_, s.centre);
+      staging_.insert(staging_.end(), {2.0f * corner[0] - 1.0f, 2.0f * corner[1] - 1.0f});
+      push(staging_, s.colour);
+      staging_.push_back(s.radius);
+    }
+  }
+  upload_and_draw_quads(sphere_batch_, scene.spheres.size());
 }
 
 void ScenePainter::draw_segments(const scene::Scene& scene) {

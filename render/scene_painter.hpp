@@ -1,6 +1,6 @@
-// Draws a scene's triangles, segments and points into the bound framebuffer: opaque triangles first
-// (writing depth), then translucent ones, segments and points (testing depth only, so what lies on a
-// surface shows over it and later items over earlier ones).
+// Draws a scene's triangles, spheres, segments and points into the bound framebuffer: opaque triangles
+// and spheres first (writing depth), then translucent triangles, segments and points (testing depth only,
+// so what lies on a surface shows over it and later items over earlier ones).
 #pragma once
 
 #include <cstddef>
@@ -27,6 +27,7 @@ class ScenePainter {
 
  private:
   void draw_triangles(const scene::Scene& scene, bool translucent);
+  void draw_spheres(const scene::Scene& scene, const Eigen::Matrix4f& view_projection, const Vec3& towards_camera);
   void draw_segments(const scene::Scene& scene);
   void draw_points(const scene::Scene& scene);
 
@@ -41,10 +42,10 @@ class ScenePainter {
   void upload_and_draw_triangles(const Batch& batch, int floats_per_vertex);
   void upload_and_draw_quads(const Batch& batch, std::size_t quads);  // staging_ holds 4 vertices a quad
 
-  ShaderProgram mesh_, segments_, points_;
+  ShaderProgram mesh_, segments_, points_, spheres_;
   unsigned quad_indices_;  // the triangles of quads 0, 1, ...: 6 indices a quad, (6 indexed_quads_)
   std::size_t indexed_quads_ = 0;
-  Batch mesh_batch_, segment_batch_, point_batch_;
+  Batch mesh_batch_, segment_batch_, point_batch_, sphere_batch_;
   std::vector<float> staging_;  // interleaved vertex attributes of the draw being prepared
 };
 

@@ -121,4 +121,52 @@ void main() {
 }
 )";
 
+// a_corner: (+-1, +-1) across the ball's silhouette, a square of side 2 radius facing the camera.
+const std::string kSphereVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_centre;
+layout(location = 1) in vec2 a_corner;
+layout(location = 2) in vec4 a_colour;
+layout(location = 3) in float a_radius;
+uniform mat4 u_view_projection;
+uniform vec3 u_right, u_up;  // unit, world: the camera's image axes
+out vec2 v_local;            // the corner, interpolated: (0, 0) at the centre, 1 on the silhouette
+out vec4 v_colour;
+flat out vec3 v_centre;
+flat out float v_radius;
+void main() {
+  v_local = a_corner;
+  v_colour = a_colour;
+  v_centre = a_centre;
+  v_radius = a_radius;
+  gl_Position = u_view_projection * vec4(a_centre + a_radius * (a_corner.x * u_right + a_corner.y * u_up), 1.0);
+}
+)";
+
+// The ball's surface point under the fragment gives its normal (diffuse light from above and left of the
+// camera, a highlight, a darker rim that outlines it on a light background) and its depth, so balls cut
+// each other and the wings where they really meet.
+const std::string kSphereFragment = R"(#version 330 core
+uniform mat4 u_view_projection;
+uniform vec3 u_right, u_up, u_towards_camera;
+in vec2 v_local;
+in vec4 v_colour;
+flat in vec3 v_centre;
+flat in float v_radius;
+out vec4 o_colour;
+void main() {
+  float r2 = dot(v_local, v_local);
+  if (r2 > 1.0) discard;
+  float facing = sqrt(1.0 - r2);
+  vec3 n = v_local.x * u_right + v_local.y * u_up + facing * u_towards_camera;
+  vec3 light = normalize(u_towards_camera + 0.6 * u_up - 0.4 * u_right);
+  float diffuse = max(dot(n, light), 0.0);
+  float highlight = pow(max(dot(reflect(-light, n), u_towards_camera), 0.0), 24.0);
+  float rim = smoothstep(0.0, 0.25, facing);
+  vec3 lit = v_colour.rgb * (0.30 + 0.70 * diffuse) + vec3(0.35 * highlight);
+  o_colour = vec4(mix(0.25 * v_colour.rgb, lit, rim), v_colour.a);
+  vec4 clip = u_view_projection * vec4(v_centre + v_radius * n, 1.0);
+  gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
+}
+)";
+
 }  // namespace flapsim::render::shaders

@@ -1,4 +1,4 @@
-// GLSL 3.30 sources of the scene's three programs.
+// GLSL 3.30 sources of the scene's four programs.
 #pragma once
 
 #include <string>
@@ -15,5 +15,8 @@ extern const std::string kSegmentFragment;
 // Point markers as screen-space quads: disc, square or diamond with a darker one-pixel rim.
 extern const std::string kPointVertex;
 extern const std::string kPointFragment;
+// Spheres as camera-facing quads of their world radius, shaded and depth-corrected per fragment.
+extern const std::string kSphereVertex;
+extern const std::string kSphereFragment;
 
 }  // namespace flapsim::render::shaders

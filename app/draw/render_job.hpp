@@ -20,7 +20,7 @@ struct RenderRequest {
   std::optional<double> azimuth_deg, elevation_deg;  // over the preset's
   std::optional<double> distance;     // times the distance that frames the wings and the wake's bulk
   bool panels = true;                // the ImGui panel (case, time, step, force history)
-  bool wake = true;                  // the wake lattice
+  bool wake = true;                  // the wake lattice and particles
   bool veins = true, nodes = true;   // the structure's veins and nodes (a case with [structure])
   std::string gl = "auto";           // osmesa, egl or auto
   std::optional<double> cycles, duration_s;  // run length instead of the case's; at most one

@@ -39,6 +39,11 @@ ColourMap ColourMap::sequential(double lo, double hi) {
   return ColourMap({lo, hi}, viridis());
 }
 
+ColourMap ColourMap::bright(double lo, double hi) {
+  if (!(lo < hi)) throw std::invalid_argument("ColourMap::bright: lo must be below hi");
+  return ColourMap({lo, hi}, {viridis().begin() + 1, viridis().end()});
+}
+
 ColourMap ColourMap::for_range(const ColourRange& range) {
   if (range.lo < 0 && range.hi > 0) return diverging(std::max(-range.lo, range.hi));
   if (range.lo < range.hi) return sequential(range.lo, range.hi);

@@ -3,6 +3,8 @@
 //   diverging:  ColorBrewer RdBu (5 classes, reversed: blue for negative), white at 0, symmetric about 0,
 //               for signed fields (circulation, Delta Cp, deflection).
 //   sequential: viridis (5 samples of matplotlib's map), for one-signed fields.
+//   bright:     viridis without its darkest quarter (4 samples), for items seen against a dark or a light
+//               background alike (the particles of the wake).
 #pragma once
 
 #include <string>
@@ -23,6 +25,7 @@ class ColourMap {
   static ColourMap diverging(double limit);
   // Viridis over [lo, hi]; throws std::invalid_argument unless lo < hi.
   static ColourMap sequential(double lo, double hi);
+  static ColourMap bright(double lo, double hi);  // likewise
   // Diverging (symmetric, limit max(|lo|, |hi|)) if the range has values of both signs, else sequential.
   static ColourMap for_range(const ColourRange& range);
 

@@ -42,10 +42,21 @@ Bounds point_bounds(const Scene& scene) {
   return b;
 }
 
+Bounds sphere_bounds(const Scene& scene) {
+  Bounds b;
+  for (const Sphere& s : scene.spheres) {
+    const Vec3 r = Vec3::Constant(s.radius);
+    b.add(s.centre - r);
+    b.add(s.centre + r);
+  }
+  return b;
+}
+
 Bounds scene_bounds(const Scene& scene) {
   Bounds b = triangle_bounds(scene);
   b.add(segment_bounds(scene));
   b.add(point_bounds(scene));
+  b.add(sphere_bounds(scene));
   for (const Label& l : scene.labels) b.add(l.anchor);
   return b;
 }

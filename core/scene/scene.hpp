@@ -43,6 +43,13 @@ struct Point {
   Marker marker = Marker::Disc;
 };
 
+// A ball of a radius in the world, shaded as a sphere lit from above the camera (a vortex particle).
+struct Sphere {
+  Vec3 centre{0, 0, 0};
+  float radius = 0;  // m
+  Colour colour;
+};
+
 // Text whose anchor point is in the world; the text is placed above the anchor's image position, `offset_px`
 // (right, down) away, and centred on it horizontally.
 struct Label {
@@ -116,6 +123,7 @@ struct Scene {
   std::vector<Vertex> triangles;  // (3 x n_triangles): vertices of triangle k at 3k, 3k+1, 3k+2
   std::vector<Segment> segments;
   std::vector<Point> points;
+  std::vector<Sphere> spheres;
   std::vector<Label> labels;
   Camera camera;
   std::optional<ColourBar> colour_bar;
@@ -146,7 +154,8 @@ struct Bounds {
 Bounds triangle_bounds(const Scene& scene);
 Bounds segment_bounds(const Scene& scene);
 Bounds point_bounds(const Scene& scene);
-Bounds scene_bounds(const Scene& scene);  // triangles, segments, points and label anchors
+Bounds sphere_bounds(const Scene& scene);
+Bounds scene_bounds(const Scene& scene);  // triangles, segments, points, spheres and label anchors
 
 // Append one triangle, or the two triangles of the quad a-b-c-d (in order around it), with the normal
 // of the plane through a, b, c and one colour.

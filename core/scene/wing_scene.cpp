@@ -26,6 +26,7 @@ constexpr float node_px = 2.5f;  // small: 61 nodes a wing crowd a wing seen fro
 constexpr float wake_px = 1.5f;
 constexpr float arrow_px = 2.0f;
 constexpr float wake_quad_alpha = 0.35f;
+constexpr double particle_radius = 0.5;  // of the core sigma: cores overlap (1.5 spacings), balls just touch
 }  // namespace style
 
 // The value at fraction q of the sorted values (nearest rank); `values` is reordered.
@@ -126,6 +127,22 @@ void add_wake(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& op
     add_surface(scene, g, [&](int, int, int pi, int pj) { return wake_map(ring(pi, pj)).with_alpha(style::wake_quad_alpha); });
 }
 
+bool has_images(const AeroSnapshot& snapshot) {
+  return std::any_of(snapshot.wings.begin(), snapshot.wings.end(), [](const WingSnapshot& w) { return w.image; });
+}
+
+void add_particles(Scene& scene, const AeroSnapshot& snapshot, const ColourMap& map) {
+  for (const bool images : {false, true}) {
+    if (images && !has_images(snapshot)) break;
+    const ParticleField f = images ? mirror_images(snapshot.particles) : snapshot.particles;
+    const std::vector<double> omega = core_vorticity(f);
+    for (int p = 0; p < f.size(); ++p)
+      scene.spheres.push_back({f.position(p), static_cast<float>(style::particle_radius * f.sigma[p]), map(omega[p])});
+  }
+}
+
+ColourMap particle_map(const WingSceneScales& scales) { return ColourMap::bright(0, scales.particle_vorticity); }
+
 // A slim ellipsoid along x around the root chord of the first wing: 2.5 root chords long, a quarter of
 // one thick; between the wings of a pair, beside the root (-y) of a single wing.
 void add_body(Scene& scene, const AeroSnapshot& snapshot) {
@@ -212,7 +229,8 @@ Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspe
 
 namespace {
 
-std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingSceneScales& scales, bool structure) {
+std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingSceneScales& scales, bool structure,
+                                bool particles) {
   using K = LegendEntry::Kind;
   std::vector<LegendEntry> entries;
   if (options.field == WingField::None) entries.push_back({K::Fill, "wing", style::plain_wing, 0, Marker::Disc});
@@ -224,6 +242,12 @@ std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingScene
                        Marker::Disc});
     entries.push_back({K::Line, format("wake circulation +%.3g m^2/s", scales.wake), wake(scales.wake), style::wake_px,
                        Marker::Disc});
+  }
+  if (particles) {
+    const ColourMap map = particle_map(scales);
+    entries.push_back({K::Point, "particle |omega| 0", map(0), 6, Marker::Disc});
+    entries.push_back({K::Point, format("particle |omega| %.3g 1/s", scales.particle_vorticity),
+                       map(scales.particle_vorticity), 6, Marker::Disc});
   }
   if (options.body) entries.push_back({K::Fill, "body", style::body, 0, Marker::Disc});
   return entries;
@@ -267,6 +291,11 @@ void WingSceneScaler::add(const AeroSnapshot& snapshot) {
     for (const Vec3& p : w.corners) wings_.add(p);
     wake_nodes_.insert(wake_nodes_.end(), w.wake_nodes.begin(), w.wake_nodes.end());
   }
+  const ParticleField& f = snapshot.particles;
+  for (int p = 0; p < f.size(); ++p) wake_nodes_.push_back(f.position(p));
+  if (has_images(snapshot))
+    for (int p = 0; p < f.size(); ++p) wake_nodes_.emplace_back(f.x[p], -f.y[p], f.z[p]);
+  particle_vorticity_ = core_vorticity(f);
 }
 
 WingSceneScales WingSceneScaler::scales() const {
@@ -285,6 +314,9 @@ WingSceneScales WingSceneScaler::scales() const {
   if (!field.empty()) s.field = {quantile(field, 0.01), quantile(field, 0.99)};
   if (!wake.empty()) s.wake = quantile(wake, 0.99);
   if (!(s.wake > 0)) s.wake = 1;
+  std::vector<double> omega = particle_vorticity_;
+  if (!omega.empty()) s.particle_vorticity = quantile(omega, 0.98);
+  if (!(s.particle_vorticity > 0)) s.particle_vorticity = 1;
   return s;
 }
 
@@ -296,11 +328,14 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   for (const WingSnapshot& w : snapshot.wings) add_wing(scene, w, options, field_map);
   for (const WingSnapshot& w : snapshot.wings) add_structure(scene, w, options);
   for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
+  const bool particles = options.particles && snapshot.particles.size() > 0;
+  if (particles) add_particles(scene, snapshot, particle_map(scales));
   if (options.body) add_body(scene, snapshot);
   Bounds framing = scales.framing;
   framing.add(add_annotations(scene, snapshot, options));
 
   if (options.field != WingField::None) scene.colour_bar = field_map.bar(field_title(options.field));
+  else if (particles) scene.colour_bar = particle_map(scales).bar("particle vorticity |omega| (1/s)");
   else if (options.wake_lines || options.wake_quads) scene.colour_bar = wake_map.bar("wake circulation (m^2/s)");
   scene.time = snapshot.time;
   Viewport viewport;
@@ -309,7 +344,7 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
     panel.rows.push_back({"time (step)", format("%.4f s", snapshot.time) + " (" + std::to_string(snapshot.step) + ")"});
     const bool structure = std::any_of(snapshot.wings.begin(), snapshot.wings.end(),
                                        [](const WingSnapshot& w) { return w.structure != nullptr; });
-    const std::vector<LegendEntry> entries = legend(options, scales, structure);
+    const std::vector<LegendEntry> entries = legend(options, scales, structure, particles);
     panel.legend.insert(panel.legend.end(), entries.begin(), entries.end());
     viewport.right = kViewShareBesidePanel;  // the panel takes the rest
     if (panel.plot) {

@@ -25,6 +25,7 @@ struct WingSceneOptions {
   WingField field = WingField::DeltaCp;
   bool wake_lines = true;
   bool wake_quads = false;  // translucent, one per wake ring
+  bool particles = true;    // the particle wake's particles (and their mirror images) as shaded spheres
   bool wireframe = true;    // panel edges
   bool veins = true;        // the structure's beam elements, on a wing that has a structure
   bool nodes = true;        // the structure's nodes, likewise
@@ -51,6 +52,7 @@ Camera orbit_camera(const CameraOrbit& orbit, const Bounds& framing, double aspe
 struct WingSceneScales {
   ColourRange field;  // of the options' field, in its display unit (Delta Cp; m^2/s; mm)
   double wake = 1;    // wake circulation limit, m^2/s: the diverging map spans [-wake, wake]
+  double particle_vorticity = 1;  // 1/s: the particles' map spans [0, this] of their core vorticity
   Bounds framing;     // the wings of every frame and the bulk of the last frame's wake
 };
 
@@ -58,8 +60,11 @@ struct WingSceneScales {
 // of the field over every panel of every frame (the impulsive start's spike would otherwise wash out
 // the rest) and the 99th percentile of |circulation| over the last frame's wake (a shed ring keeps its
 // circulation, so the last wake holds every value shed). The framing holds the wings' corners in every
-// frame and, per axis, the middle half (quartile to quartile) of the last frame's wake nodes: the wing stays large
-// and in view all the beat, while the far wake (and the odd node flung out by the roll-up) may leave it.
+// frame and, per axis, the middle half (quartile to quartile) of the last frame's wake nodes and particles:
+// the wing stays large and in view all the beat, while the far wake (and the odd node flung out by the
+// roll-up) may leave it. The particles' range is the 98th percentile of the last frame's core vorticity
+// (core_vorticity(), core/aero/particles/particle_field.hpp): the newest particles are the strongest, and
+// cores only spread as they age.
 class WingSceneScaler {
  public:
   explicit WingSceneScaler(WingField field) : field_(field) {}
@@ -70,7 +75,8 @@ class WingSceneScaler {
   WingField field_;
   std::vector<double> field_values_;
   std::vector<double> wake_magnitudes_;  // of the last frame
-  std::vector<Vec3> wake_nodes_;         // of the last frame
+  std::vector<Vec3> wake_nodes_;         // of the last frame, and its particles
+  std::vector<double> particle_vorticity_;  // of the last frame
   Bounds wings_;                         // of every frame
   bool any_ = false;
 };
@@ -83,7 +89,9 @@ std::string field_title(WingField field);  // the colour bar's title, with the u
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
 // with a structure one segment per vein and one point per node, (wake_rows+1) n_span + wake_rows (n_span+1)
 // wake segments (each coloured by the mean circulation of the one or two rings it bounds) and
-// 2 wake_rows n_span wake triangles; then the body, axes and arrow.
+// 2 wake_rows n_span wake triangles; a sphere of radius sigma / 2 per particle, and per mirror image of
+// one when the snapshot has image wings, coloured by its core vorticity (ColourMap::bright); then the body,
+// axes and arrow. The colour bar is the wing field's, else the particles', else the wake circulation's.
 Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales);
 
 }  // namespace flapsim::scene

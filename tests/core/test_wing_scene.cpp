@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "core/common/errors.hpp"
@@ -333,4 +334,47 @@ TEST(WingScene, LegendNamesVeinsAndNodesWhenDrawn) {
   const std::vector<std::string> without = names(wing_scene(two_wing_snapshot(), o, scales_for(s, WingField::DeltaCp)));
   EXPECT_EQ(std::find(without.begin(), without.end(), "veins"), without.end());
   EXPECT_EQ(without.size() + 2, with.size());
+}
+
+// Particles of core vorticity 1, 2, ..., 100 (alpha along z, sigma 1 mm) behind the pair.
+AeroSnapshot with_particles() {
+  AeroSnapshot s = two_wing_snapshot();
+  const double sigma = 1e-3, z0 = 1 / (std::pow(2 * M_PI, 1.5) * sigma * sigma * sigma);
+  for (int p = 1; p <= 100; ++p) s.particles.add(Vec3(0.05 + 1e-3 * p, 0.03, 0.0), Vec3(0, 0, p / z0), sigma);
+  return s;
+}
+
+TEST(WingScene, ParticlesAndTheirImagesAreSpheresColouredByCoreVorticity) {
+  const AeroSnapshot s = with_particles();
+  const WingSceneScales scales = scales_for(s, WingField::None);
+  EXPECT_NEAR(scales.particle_vorticity, 98.0, 1e-9);  // the 98th percentile (nearest rank) of 1 .. 100
+  const Scene scene = wing_scene(s, bare(WingField::None), scales);
+  ASSERT_EQ(scene.spheres.size(), 200u);  // the particles, then their mirror images
+  const ColourMap map = ColourMap::bright(0, 98.0);
+  for (int p : {0, 49, 99}) {
+    const Sphere& real = scene.spheres[p];
+    const Sphere& image = scene.spheres[100 + p];
+    EXPECT_FLOAT_EQ(real.radius, 0.5e-3f);  // half the core
+    EXPECT_TRUE(same(real.colour, map(p + 1.0))) << p;
+    EXPECT_TRUE(same(image.colour, real.colour)) << p;
+    EXPECT_EQ(image.centre, Vec3(real.centre.x(), -real.centre.y(), real.centre.z()));
+  }
+  ASSERT_TRUE(scene.colour_bar);  // the wing is plain: the bar explains the particles
+  EXPECT_EQ(scene.colour_bar->title, "particle vorticity |omega| (1/s)");
+  EXPECT_NEAR(scene.colour_bar->max, 98.0, 1e-9);
+  // A field on the wing keeps the bar; no particles without the option.
+  EXPECT_EQ(wing_scene(s, bare(WingField::DeltaCp), scales).colour_bar->title, field_title(WingField::DeltaCp));
+  WingSceneOptions off = bare(WingField::None);
+  off.particles = false;
+  EXPECT_TRUE(wing_scene(s, off, scales).spheres.empty());
+  // The spheres are in the scene's bounds, and the framing takes in the particles' bulk.
+  EXPECT_GE(scene_bounds(scene).hi.x(), 0.15);
+  EXPECT_GT(scales.framing.hi.x(), 0.1);
+}
+
+TEST(WingScene, TheBrightMapLeavesOutViridisDarkestQuarter) {
+  const ColourMap bright = ColourMap::bright(0, 1), viridis = ColourMap::sequential(0, 1);
+  EXPECT_TRUE(same(bright(0), viridis(0.25)));
+  EXPECT_TRUE(same(bright(1), viridis(1)));
+  EXPECT_TRUE(same(bright(0.5), viridis(0.625)));
 }
