@@ -12,7 +12,9 @@ Scene wake_figure_scene(const AeroSnapshot& after_one_beat, const Vec3& freestre
   options.camera = camera_preset("front_underside", "wake figure");
   options.width_px = width_px, options.height_px = height_px;
   options.freestream = freestream;
-  options.panel = Panel{"Fig. 5: wake after one wing beat (front underside view)", std::move(panel_rows), {}, {}};
+  // After one beat the free lattice has not tangled yet, and its rings show the shed sheet and its
+  // circulation as the paper's figure does; particles would show the same wake as a cloud of balls.
+  options.panel = Panel{"Fig. 5: free lattice wake after one wing beat (front underside view)", std::move(panel_rows), {}, {}};
   WingSceneScaler scaler(options.field);
   scaler.add(after_one_beat);
   return wing_scene(after_one_beat, options, scaler.scales());

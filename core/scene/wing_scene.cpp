@@ -26,7 +26,7 @@ constexpr float node_px = 2.5f;  // small: 61 nodes a wing crowd a wing seen fro
 constexpr float wake_px = 1.5f;
 constexpr float arrow_px = 2.0f;
 constexpr float wake_quad_alpha = 0.35f;
-constexpr double particle_radius = 0.5;  // of the core sigma: cores overlap (1.5 spacings), balls just touch
+constexpr double particle_radius = 0.35;  // of the core sigma: cores overlap (1.5 spacings), balls stay apart
 }  // namespace style
 
 // The value at fraction q of the sorted values (nearest rank); `values` is reordered.

@@ -89,7 +89,7 @@ std::string field_title(WingField field);  // the colour bar's title, with the u
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
 // with a structure one segment per vein and one point per node, (wake_rows+1) n_span + wake_rows (n_span+1)
 // wake segments (each coloured by the mean circulation of the one or two rings it bounds) and
-// 2 wake_rows n_span wake triangles; a sphere of radius sigma / 2 per particle, and per mirror image of
+// 2 wake_rows n_span wake triangles; a sphere of radius 0.35 sigma per particle, and per mirror image of
 // one when the snapshot has image wings, coloured by its core vorticity (ColourMap::bright); then the body,
 // axes and arrow. The colour bar is the wing field's, else the particles', else the wake circulation's.
 Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales);

@@ -354,7 +354,7 @@ TEST(WingScene, ParticlesAndTheirImagesAreSpheresColouredByCoreVorticity) {
   for (int p : {0, 49, 99}) {
     const Sphere& real = scene.spheres[p];
     const Sphere& image = scene.spheres[100 + p];
-    EXPECT_FLOAT_EQ(real.radius, 0.5e-3f);  // half the core
+    EXPECT_FLOAT_EQ(real.radius, 0.35e-3f);  // 0.35 of the core
     EXPECT_TRUE(same(real.colour, map(p + 1.0))) << p;
     EXPECT_TRUE(same(image.colour, real.colour)) << p;
     EXPECT_EQ(image.centre, Vec3(real.centre.x(), -real.centre.y(), real.centre.z()));

@@ -7,6 +7,8 @@
 #include <iterator>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
 
@@ -49,9 +51,12 @@ TEST_F(FigureCommand, MainJobDrawsTheFigureSetAndTheWakeVideo) {
     EXPECT_EQ(image.height, 720) << name;
   }
   EXPECT_NE(r.out.find("flapsim-out/contact_sheet.png\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("video -> flapsim-out/wake/manduca_forced.mp4\n"), std::string::npos) << r.out;
-  EXPECT_GT(fs::file_size(dir() / "flapsim-out/wake/manduca_forced.mp4"), 10000u);
-  EXPECT_TRUE(fs::exists(dir() / "flapsim-out/wake/frames/frame_00089.png"));  // 2 beats, 1.5 s each at 30 fps
+  EXPECT_NE(r.out.find("video -> flapsim-out/wake/manduca_long.mp4\n"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(dir() / "flapsim-out/wake/manduca_long.mp4"), 10000u);
+  EXPECT_TRUE(fs::exists(dir() / "flapsim-out/wake/frames/frame_00179.png"));  // 4 beats, 1.5 s each at 30 fps
+  const auto summary = nlohmann::json::parse(contents(dir() / "flapsim-out/wake/summary.json"));
+  EXPECT_EQ(summary["steps"], 161);  // 4 beats of 40 steps, and step 0
+  EXPECT_GT(summary["particle_wake"]["particles"].get<int>(), 0);
 }
 
 TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {

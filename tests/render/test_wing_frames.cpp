@@ -69,3 +69,30 @@ TEST_F(WingFrames, MidRunFrameWithPanels) {
   const scene::Scene s = scene::wing_scene(frames[shown], options, scaler.scales());
   EXPECT_TRUE(matches_capture(renderer().render(s), "wing_frame_moth", renderer().context().description()));
 }
+
+// The coarse moth with the particle wake after two beats (two lattice rows, the rest particles), the wing
+// plain so the colour bar explains the particles, on the default light background and on a dark one:
+// shaded balls sized by their cores must read on both.
+TEST_F(WingFrames, ParticleWakeOnALightAndADarkBackground) {
+  CaseSpec spec = coarse_forced_moth();
+  spec.wake.model = WakeModel::particles;
+  spec.wake.lattice_rows = 2;
+  spec.time.steps = 33;  // two beats of 16 steps, and step 0
+  AeroSnapshot last;
+  run_steps(spec, [&](const CaseStep& step) {
+    last = step.snapshot;
+    return true;
+  });
+  ASSERT_GT(last.particles.size(), 100);
+  scene::WingSceneOptions options;
+  options.field = WingField::None;
+  options.veins = options.nodes = false;
+  options.width_px = kWidth, options.height_px = kHeight;
+  options.freestream = Freestream{spec.flow.speed, spec.flow.alpha, spec.flow.beta}.velocity();
+  scene::WingSceneScaler scaler(options.field);
+  scaler.add(last);
+  scene::Scene s = scene::wing_scene(last, options, scaler.scales());
+  EXPECT_TRUE(matches_capture(renderer().render(s), "particle_wake_moth_light", renderer().context().description()));
+  s.background = {0.08f, 0.09f, 0.11f, 1};
+  EXPECT_TRUE(matches_capture(renderer().render(s), "particle_wake_moth_dark", renderer().context().description()));
+}
