@@ -17,6 +17,7 @@ constexpr double kMinLength = 1e-6, kMaxLength = 1e3;        // m: span, chord, 
 constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e4;          // m/s
 constexpr double kMinDensity = 1e-6, kMaxDensity = 1e4;      // kg/m^3
 constexpr double kMinStep = 1e-9, kMaxStep = 1e6;            // s
+constexpr double kMaxViscosity = 1.0;                         // m^2/s, kinematic (glycerine: 1e-3)
 
 // An angle in (-90, 90) degrees (wind axes are undefined at 90), default 0; in rad.
 double angle_below_right(const TomlSection& s, std::string_view key) {
@@ -172,6 +173,19 @@ WakeSpec parse_wake_section(const TomlSection& s) {
   w.shed_fraction = s.optional_positive("shed_fraction", "fraction of U dt").value_or(w.shed_fraction);
   if (w.shed_fraction > 1.0)
     s.fail("shed_fraction", "expected a fraction of U dt in (0, 1], got " + format_number(w.shed_fraction));
+  const bool particles = w.model == WakeModel::particles;
+  for (const char* key : {"lattice_rows", "tree_theta", "particle_spacing", "particle_core", "removal_distance"})
+    if (s.has(key) && !particles) s.fail(key, "needs model = \"particles\"");
+  if (s.has("core_growth") && w.model == WakeModel::none) s.fail("core_growth", "needs a wake (model is \"none\")");
+  w.lattice_rows = s.optional_count("lattice_rows", 1, kMaxSteps).value_or(w.lattice_rows);
+  w.viscosity = s.optional_in_range("viscosity", "kinematic viscosity, m^2/s", 0.0, kMaxViscosity).value_or(w.viscosity);
+  w.tree_theta = s.number_or("tree_theta", w.tree_theta);
+  if (!(w.tree_theta > 0 && w.tree_theta <= 1))
+    s.fail("tree_theta", "expected an opening angle in (0, 1], got " + format_number(w.tree_theta));
+  w.particle_spacing = s.optional_in_range("particle_spacing", "m", kMinLength, kMaxLength).value_or(w.particle_spacing);
+  w.particle_core = s.optional_in_range("particle_core", "m", kMinLength, kMaxLength).value_or(w.particle_core);
+  w.removal_distance = s.optional_in_range("removal_distance", "m", kMinLength, kMaxLength).value_or(w.removal_distance);
+  w.core_growth = s.boolean_or("core_growth", w.core_growth);
   s.reject_unknown_keys();
   return w;
 }
