@@ -15,6 +15,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app)
   add_subdirectory(app)
 endif()
 
+if(FLAPSIM_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
 # The layers of docs/design.md: every #include of core/, render/ and app/ checked against its table, and the
 # checker itself on a small tree (tests/layers/fixture/) with one include and one folder the table forbids.
 add_test(NAME Layers.IncludesFollowDesignMd

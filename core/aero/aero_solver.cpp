@@ -835,6 +835,7 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
     for (std::size_t j = 0; j < ws.strip_suction.size(); ++j) o.strip_suction[j] = M * ws.strip_suction[j];
     o.loads = image ? solution_.image_loads[w] : ws.loads;
   }
+  out.particles = particles();
 }
 
 double AeroSolver::work(double t0, double t1) const {

@@ -19,6 +19,10 @@ namespace flapsim {
 enum class Spacing { Uniform, Cosine };
 inline constexpr EnumNames<Spacing, 2> kSpacingNames{{{"uniform", Spacing::Uniform}, {"cosine", Spacing::Cosine}}};
 
+// Panels along one side of a lattice, at most: a bound on what is allocated before a case's cost is
+// estimated (core/case/run_cost.hpp), which then bounds the product.
+inline constexpr int kMaxPanelsPerSide = 1000;
+
 struct LatticeSpec {
   int n_chord = 4;
   int n_span = 8;
@@ -49,13 +53,15 @@ std::string panel_label(const Lattice& lattice, int q);
 // Fractions in [0, 1] for n steps; the first is 0 and the last 1.
 std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_end_only);
 
-// Throws InputError if n_chord or n_span < 1 or a panel has zero area (within 1e-14 of the planform area).
-// The chords lie along x_a; with a camber line the nodes follow it (z = c z/c(x/c)), flat by default.
+// Throws InputError if n_chord or n_span is outside [1, kMaxPanelsPerSide] or a panel has zero area (within
+// 1e-14 of the planform area). The chords lie along x_a; with a camber line the nodes follow it
+// (z = c z/c(x/c)), flat by default.
 Lattice make_lattice(const Planform& planform, const LatticeSpec& spec, const CamberLine& camber = {});
 
 // The lattice on a sectioned wing's mean surface (dihedral, twist and camber make it non-planar). The
 // stations follow the spanwise spacing, with the station nearest each inner section moved onto it so
-// that a kink between sections falls on a panel edge; InputError if two sections would share a station.
+// that a kink between sections falls on a panel edge; InputError as above, or if two sections would share
+// a station.
 Lattice make_lattice(const SectionedWing& wing, const LatticeSpec& spec);
 
 // Recomputes ring corners, control points, normals and areas from `corners` (after a deformation).

@@ -86,6 +86,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   }
   j["wings"] = wings;
   if (run.wing_beat) j["wing_beat"] = wing_beat_json(*run.wing_beat);
+  if (run.particle_wake) j["particle_wake"] = particle_wake_json(*run.particle_wake);
   j["outputs"] = run.outputs;
   return j;
 }

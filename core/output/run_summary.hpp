@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/output/force_row.hpp"
+#include "core/output/particle_wake_report.hpp"
 #include "core/output/wings_csv.hpp"
 
 namespace flapsim {
@@ -38,6 +39,7 @@ struct RunSummary {
   std::vector<std::string> wing_names;               // the snapshot's wings: real ones, then mirror images
   std::vector<std::vector<WingForceRow>> wing_rows;  // per step done: one row per wing, in wing_names' order
   std::optional<WingBeatSummary> wing_beat;  // root-angle motions: the last wing beat (core/output/wing_beat.hpp)
+  std::optional<ParticleWakeReport> particle_wake;  // wake model particles (core/output/particle_wake_report.hpp)
 };
 
 // Rows [first, rows) the statistics cover: the last round(period / dt) rows (all if fewer), or only the

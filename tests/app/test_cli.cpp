@@ -149,24 +149,33 @@ std::vector<BadInput> bad_inputs() {
   const std::string root_angles_csv = "kind = \"root_angles\"\nfrequency_hz = 8.0\ncsv = \"k.csv\"";
   return {
       {"unknown_key", "alpha_deg", "alpah_deg", "", "", "case", "[flow] unknown key 'alpah_deg' (did you mean 'alpha_deg'?)"},
-      {"missing_key", "chord = 0.1\n", "", "", "", "case", "[wing] chord: missing required key (expected a positive number, m)"},
+      {"missing_key", "chord = 0.1\n", "", "", "", "case", "[wing] chord: missing required key (expected a number in [1e-06, 1000], m)"},
       {"wrong_type", "speed = 5.0", "speed = \"fast\"", "", "", "case", "[flow] speed: expected a number, got the string \"fast\""},
-      {"speed", "speed = 5.0", "speed = -1", "", "", "case", "[flow] speed: expected a non-negative number (m/s; 0: hover), got -1"},
+      {"speed", "speed = 5.0", "speed = -1", "", "", "case", "[flow] speed: expected a number in [0, 10000] (m/s; 0: hover), got -1"},
       {"sections_order", "span = 0.4\nchord = 0.1",
        "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0.05}, {y = 0.1, chord = 0.05}]", "", "", "case",
        "[wing] sections: section 3: y = 0.1 is not above the previous section's y = 0.2: y increases strictly from the root"},
       {"section_chord", "span = 0.4\nchord = 0.1", "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0}]", "", "",
-       "case", "[wing.sections[2]] chord: expected a positive number (m), got 0"},
+       "case", "[wing.sections[2]] chord: expected a number in [1e-06, 1000] (m), got 0"},
+      {"section_panels", "span = 0.4\nchord = 0.1\nsymmetric = true\n[lattice]\nchordwise = 2\nspanwise = 3",
+       "sections = [{y = 0.0, chord = 0.1}, {y = 0.1, chord = 0.08}, {y = 0.2, chord = 0.05}]\n[lattice]\n"
+       "chordwise = 2\nspanwise = 1001", "", "", "case", "[lattice] spanwise: expected an integer in [1, 1000], got 1001"},
       {"camber_name", "symmetric = true", "symmetric = true\ncamber = \"naca24x2\"", "", "", "case",
        "[wing] camber: unknown camber 'naca24x2': expected a NACA 4-digit name such as \"naca2412\" or a table of (x/c, z/c)"},
       {"camber_table", "symmetric = true",
        "symmetric = true\ncamber = {x_c = [0.0, 0.6, 0.5, 1.0], z_c = [0.0, 0.02, 0.02, 0.0]}", "", "", "case",
        "[wing] camber: camber point 3 (0.5, 0.02): x/c must increase strictly along the table (previous x/c 0.6)"},
-      {"density", "alpha_deg = 4.0", "density = -1.2", "", "", "case", "[flow] density: expected a positive number (kg/m^3), got -1.2"},
-      {"dt", "steps_per_cycle = 8", "dt = -0.001", "", "", "case", "[time] dt: expected a positive number (s), got -0.001"},
-      {"steps", "steps = 12", "steps = 0", "", "", "case", "[time] steps: expected an integer >= 1, got 0"},
-      {"chordwise", "chordwise = 2", "chordwise = 0", "", "", "case", "[lattice] chordwise: expected an integer >= 1, got 0"},
-      {"spanwise", "spanwise = 3", "spanwise = 0", "", "", "case", "[lattice] spanwise: expected an integer >= 1, got 0"},
+      {"density", "alpha_deg = 4.0", "density = -1.2", "", "", "case", "[flow] density: expected a number in [1e-06, 10000] (kg/m^3), got -1.2"},
+      {"dt", "steps_per_cycle = 8", "dt = -0.001", "", "", "case", "[time] dt: expected a number in [1e-09, 1e+06] (s), got -0.001"},
+      {"steps", "steps = 12", "steps = 0", "", "", "case", "[time] steps: expected an integer in [1, 10000000], got 0"},
+      {"chordwise", "chordwise = 2", "chordwise = 0", "", "", "case", "[lattice] chordwise: expected an integer in [1, 1000], got 0"},
+      {"spanwise", "spanwise = 3", "spanwise = 0", "", "", "case", "[lattice] spanwise: expected an integer in [1, 1000], got 0"},
+      {"viscosity", "model = \"free\"", "model = \"particles\"\nviscosity = -1e-5", "", "", "case",
+       "[wake] viscosity: expected a number in [0, 1] (kinematic viscosity, m^2/s), got -1e-05"},
+      {"tree_theta", "model = \"free\"", "model = \"particles\"\ntree_theta = 1.5", "", "", "case",
+       "[wake] tree_theta: expected an opening angle in (0, 1], got 1.5"},
+      {"lattice_rows", "model = \"free\"", "model = \"particles\"\nlattice_rows = 0", "", "", "case",
+       "[wake] lattice_rows: expected an integer in [1, 10000000], got 0"},
       {"dt_and_steps_per_cycle", "steps_per_cycle = 8", "steps_per_cycle = 8\ndt = 0.01", "", "", "case",
        "[time] steps_per_cycle: give either dt or steps_per_cycle, not both"},
       {"csv_time_back", "kind = \"heave\"\nfrequency_hz = 8.0\namplitude = 0.01", root_angles_csv,
@@ -385,6 +394,58 @@ TEST_F(Cli, RunVtkWritesAFramePerStepWithTheRun) {
   EXPECT_EQ(std::count(pvd.begin(), pvd.end(), '\n'), 5 + 2 * 4) << pvd;  // 5 lines of XML around 2 per step
 }
 
+// kTiny with the particle wake: one lattice row, so the rows shed from step 2 on are particles.
+std::string tiny_particles(const std::string& more_keys = "") {
+  std::string text = kTiny;
+  const std::string from = "model = \"free\"";
+  return text.replace(text.find(from), from.size(), "model = \"particles\"\nlattice_rows = 1\n" + more_keys);
+}
+
+TEST_F(Cli, ParticleWakeRunReportsItsParticlesInTheSnapshotsSummaryAndVtk) {
+  const fs::path case_file = write("tiny.toml", tiny_particles()), out = dir() / "particles";
+  const Result r = flapsim("run '" + case_file.string() + "' -q --vtk -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const flapsim::SnapshotReader frames(out / "snapshots.bin");
+  ASSERT_EQ(frames.frames(), 12u);
+  const auto last = frames.frame(11);
+  ASSERT_NE(last.find("particles.sigma"), nullptr);
+  const std::size_t n = last.find("particles.sigma")->values.size();
+  EXPECT_GT(n, 0u);
+  EXPECT_EQ(last.find("wing0.wake_nodes")->dims, (std::vector<std::uint32_t>{2, 4, 3}));  // the shed row + 1 row
+  const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
+  const auto& p = j["particle_wake"];
+  EXPECT_EQ(p["lattice_rows"], 1);
+  EXPECT_EQ(p["tree_theta"], 0.5);
+  EXPECT_EQ(p["viscosity"], 1.5e-5);
+  EXPECT_GE(p["particles"].get<std::size_t>(), n);  // the last step's commit converts one row more
+  EXPECT_EQ(p["impulse_change"]["first_step"], 4);  // the statistics window: the last cycle
+  EXPECT_EQ(p["impulse_change"]["last_step"], 11);
+  for (const char* v : {"total_vorticity", "vorticity_drift", "linear_impulse"}) EXPECT_EQ(p[v].size(), 3u) << v;
+  EXPECT_GT(p["pair_evaluations"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_00011.vtp"));
+  EXPECT_FALSE(fs::exists(out / "vtk" / "particles_00000.vtp"));  // no particles yet at the start
+}
+
+// A wind of 5 cm/s past a wing heaving at 0.5 m/s piles the shed rows up a millimetre apart, and particles
+// of a hundredth of a millimetre's core there induce speeds far above 100 U: the particle wake blows up.
+TEST_F(Cli, ParticleBlowUpExitsThreeNamingTheStepAndKeepsTheStepsBeforeIt) {
+  std::string text = tiny_particles("particle_core = 1e-5\nviscosity = 0\n");
+  text.replace(text.find("speed = 5.0"), 11, "speed = 0.05");
+  const fs::path case_file = write("tiny.toml", text), out = dir() / "blown";
+  const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 3);
+  const auto err = lines_of(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_EQ(err[0].rfind("flapsim: numerical error: step ", 0), 0u) << err[0];
+  EXPECT_NE(err[0].find("particle wake blow-up"), std::string::npos) << err[0];
+  const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
+  EXPECT_EQ(j["status"], "numerical_error");
+  const int done = j["steps_completed"].get<int>();
+  EXPECT_NE(err[0].find("step " + std::to_string(done) + " ("), std::string::npos) << err[0];  // the step that failed
+  EXPECT_EQ(lines_of(read_all(out / "forces.csv")).size(), static_cast<std::size_t>(done) + 1);
+  EXPECT_EQ(flapsim::SnapshotReader(out / "snapshots.bin").frames(), static_cast<std::size_t>(done));
+}
+
 TEST_F(Cli, RunVtkWithoutSnapshotsExitsTwoBeforeAnyWork) {
   const fs::path case_file = write("tiny.toml", kTiny);
   const Result r = flapsim("run '" + case_file.string() + "' --vtk --no-snapshots -o '" + (dir() / "x").string() + "'");
@@ -394,3 +455,100 @@ TEST_F(Cli, RunVtkWithoutSnapshotsExitsTwoBeforeAnyWork) {
 }
 
 }  // namespace
+
+// `flapsim modes` and `flapsim calibrate` (docs/structure.md, "Input and output" and "flapsim calibrate").
+
+const std::string kSpanThirdsMoth = std::string(FLAPSIM_CASES_DIR) + "/../moth/span_thirds.toml";
+
+// --skin, --factor and --dofs change the analysis and are echoed; --refine K --write-model writes the
+// refined model, which `flapsim modes` reads back to the same table with no options.
+TEST_F(Cli, ModesOptionsAndTheWrittenModel) {
+  const Result plate = flapsim("modes moth --skin plate --factor 150 --dofs full -n 2 --no-plot --refine 2 --write-model '" +
+                               (dir() / "fine").string() + "' -o '" + (dir() / "a").string() + "'");
+  ASSERT_EQ(plate.status, 0) << plate.err;
+  EXPECT_NE(plate.out.find("full dofs, plate skin, stiffness factor 150"), std::string::npos) << plate.out;
+  EXPECT_EQ(lines_of(read_all(dir() / "a" / "modes.csv")).size(), 3u);  // header and two modes
+  EXPECT_FALSE(fs::exists(dir() / "a" / "modes.png"));
+  const Result again = flapsim("modes '" + (dir() / "fine" / "model.toml").string() + "' --dofs full -n 2 --no-plot -o '" +
+                               (dir() / "b").string() + "'");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_all(dir() / "b" / "modes.csv"), read_all(dir() / "a" / "modes.csv"));
+  const Result membrane = flapsim("modes moth -n 2 --no-plot -o '" + (dir() / "c").string() + "'");
+  ASSERT_EQ(membrane.status, 0) << membrane.err;
+  EXPECT_NE(membrane.out.find("paper dofs, membrane skin, stiffness factor 300"), std::string::npos) << membrane.out;
+  EXPECT_NE(read_all(dir() / "c" / "modes.csv"), read_all(dir() / "a" / "modes.csv"));
+}
+
+TEST_F(Cli, ModesBadOptionsExitTwoWithNothingWritten) {
+  const std::string out = " -o '" + (dir() / "out").string() + "'";
+  const std::pair<const char*, const char*> cases[] = {
+      {"--skin shell", "flapsim: error: --skin: expected membrane or plate, got 'shell'"},
+      {"--dofs some", "flapsim: error: --dofs: expected paper or full, got 'some'"},
+      {"--factor -2", "flapsim: error: --factor: expected a positive number, got -2"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = flapsim(std::string("modes moth ") + args + out);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.err, std::string(message) + "\n");
+    expect_no_output_besides({});
+  }
+}
+
+// The span-zoned moth fitted to Smith's modes: a line per step, the table, the files; the calibrated
+// model runs in `flapsim modes` as written.
+TEST_F(Cli, CalibrateWritesAModelThatModesReads) {
+  const fs::path out = dir() / "cal";
+  const Result r = flapsim("calibrate '" + kSpanThirdsMoth + "' --target 144,474,731,961 --labels '1st bending,1st torsion' "
+                           "--skin plate -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("step 1: cost ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("converged after "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("inner_third "), std::string::npos) << r.out;
+  for (const char* name : {"model.toml", "nodes.csv", "elements.csv", "sections.toml", "materials.toml", "outline.csv",
+                           "modes.csv", "targets.csv", "parameters.csv", "mac.csv", "history.csv"})
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  const Result modes = flapsim("modes '" + (out / "model.toml").string() + "' --no-plot -o '" + (dir() / "m").string() + "'");
+  ASSERT_EQ(modes.status, 0) << modes.err;
+  EXPECT_NE(modes.out.find("plate skin"), std::string::npos) << modes.out;
+  // mode,frequency_hz,kind: the same modes (to the eigensolver's tolerance) and kinds.
+  const auto calibrated = lines_of(read_all(out / "modes.csv")), analysed = lines_of(read_all(dir() / "m" / "modes.csv"));
+  ASSERT_EQ(analysed.size(), 5u);
+  for (std::size_t k = 1; k < 5; ++k) {
+    const std::string& a = analysed[k];
+    const std::string& c = calibrated[k];
+    EXPECT_NEAR(std::stod(a.substr(a.find(',') + 1)), std::stod(c.substr(c.find(',') + 1)), 1e-6 * std::stod(c.substr(2)));
+    EXPECT_EQ(a.substr(a.rfind(',')), c.substr(c.rfind(',')));
+  }
+}
+
+// A fit that does not converge exits 3 with its best point written; bad input exits 2 with nothing.
+TEST_F(Cli, CalibrateExitStatuses) {
+  const std::string base = "calibrate '" + kSpanThirdsMoth + "' --skin plate -o '" + (dir() / "out").string() + "' ";
+  const std::string smith = "--target 144,474,731,961 ";
+  const Result stopped = flapsim(base + smith + "--max-iterations 1 -q");
+  EXPECT_EQ(stopped.status, 3);
+  EXPECT_EQ(stopped.err.rfind("flapsim: numerical error: the fit did not converge (iteration limit", 0), 0u) << stopped.err;
+  EXPECT_TRUE(fs::exists(dir() / "out" / "model.toml"));
+  EXPECT_EQ(lines_of(read_all(dir() / "out" / "history.csv")).size(), 3u);  // header, start, one step
+  fs::remove_all(dir() / "out");
+
+  std::string many = "--target 100";
+  for (int k = 0; k < 160; ++k) many += ",100";
+  const std::pair<std::string, std::string> cases[] = {
+      {smith + "--factor-bounds 3000,10", "--factor-bounds: expected LOWER,UPPER with 0 < LOWER <= UPPER, got 3000,10"},
+      {smith + "--spring-bounds 1", "--spring-bounds: expected LOWER,UPPER (two positive numbers), got '1'"},
+      {smith + "--parameters tip", "--parameters: no stiffness zone 'tip' in " + kSpanThirdsMoth +
+                                       " (its zones: inner_third, middle_third, outer_third)"},
+      {smith + "--labels '1st bending,2nd flapping'", "--labels: '2nd flapping' names no mode"},
+      {many, "161 target frequencies, but the model has 155 modes"},
+      {"--target 144,-5", "--target: expected positive numbers separated by commas, got '144,-5'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = flapsim(base + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.out, "") << args;
+    ASSERT_EQ(lines_of(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    expect_no_output_besides({});
+  }
+}

@@ -132,5 +132,27 @@ TEST(CaseLoads, SuctionCsvHoldsEveryStripAndCarriesTheThrust) {
   EXPECT_FALSE(run_case(plunge_case(0.5, "", 1)).suction.has_value());  // pressure loads compute none
 }
 
+TEST(CaseLoads, VortexLoadsWithTheParticleWake) {
+  // The vortex loads take the particles' velocity at every bound segment: a short plate (4 chords, 4 x 4
+  // panels) plunging at k = 0.5, its lattice wake two rows long and the rest particles, gives a finite
+  // thrust at every step and a mean thrust over the last of 2 cycles; the pressure loads none (to round-off).
+  std::string text = plunge_case(0.5, "model = \"vortex\"", 2);
+  const auto edit = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  edit("span = 10000.0", "span = 4.0");
+  edit("chordwise = 12\nspanwise = 6", "chordwise = 4\nspanwise = 4");
+  edit("steps_per_cycle = 40", "steps_per_cycle = 16");
+  edit("model = \"prescribed\"", "model = \"particles\"\nlattice_rows = 2");
+  const RunFiles r = run_case(text);
+  ASSERT_EQ(r.forces.rows(), 33u);
+  for (std::size_t row = 0; row < r.forces.rows(); ++row)
+    for (const char* column : {"Fx", "Fz", "power"}) EXPECT_TRUE(std::isfinite(r.forces.number(row, column))) << row;
+  EXPECT_GT(r.summary["particle_wake"]["particles"].get<int>(), 0);
+  EXPECT_EQ(r.summary["loads"]["model"], "vortex");
+  const double qS = 0.5 * 1.225 * 4.0;
+  EXPECT_GT(-r.summary["mean"]["Fx"].get<double>() / qS, 0.0);
+  text.replace(text.find("model = \"vortex\""), 16, "");
+  EXPECT_NEAR(run_case(text).summary["mean"]["Fx"].get<double>() / qS, 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace flapsim

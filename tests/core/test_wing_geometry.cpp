@@ -177,6 +177,14 @@ TEST(WingGeometryErrors, BadSectionsAndCambersNameWhatIsWrong) {
   // Too few spanwise panels for the sections' edges.
   const SectionedWing cranked({{0, 0, 0, 1, 0}, {1, 0, 0, 1, 0}, {2, 0, 0, 1, 0}, {3, 0, 0, 1, 0}}, {}, "cranked");
   EXPECT_TRUE(contains(message_of([&] { make_lattice(cranked, {2, 2}); }), "cannot put a panel edge"));
+  // The panel-count bound of the planform lattice holds on a sectioned or cambered one (docs/case-format.md,
+  // Limits), before anything is allocated.
+  EXPECT_EQ(message_of([&] { make_lattice(cranked, {4, kMaxPanelsPerSide + 1}); }),
+            "[lattice] spanwise: expected 1 to 1000 panels, got 1001");
+  EXPECT_EQ(message_of([&] { make_lattice(cranked, {kMaxPanelsPerSide + 1, 4}); }),
+            "[lattice] chordwise: expected 1 to 1000 panels, got 1001");
+  EXPECT_EQ(message_of([] { make_lattice(Planform::rectangle(1, 1), {4, 0}, CamberLine::naca("naca2412", "x")); }),
+            "[lattice] spanwise: expected 1 to 1000 panels, got 0");
 }
 
 namespace {

@@ -29,11 +29,19 @@ std::shared_ptr<const PeriodicSignal> read_angle_deg(const TomlSection& section,
   if (!section.is_table(key)) return constant_signal(section.number(key) * kRadPerDeg);
   const TomlSection series = section.table(key);
   const double mean = series.number_or("mean", 0.0);
-  auto cos_coeffs = to_radians(series.numbers_or_empty("cos"));
-  auto sin_coeffs = to_radians(series.numbers_or_empty("sin"));
+  auto cos_coeffs = to_radians(series.numbers_or_empty("cos", kMaxHarmonics));
+  auto sin_coeffs = to_radians(series.numbers_or_empty("sin", kMaxHarmonics));
   series.reject_unknown_keys();
   return std::make_shared<FourierSignal>(frequency_hz, mean * kRadPerDeg, std::move(cos_coeffs),
                                          std::move(sin_coeffs));
+}
+
+double required_frequency(const TomlSection& section) {
+  return section.in_range("frequency_hz", "Hz", kMinFrequencyHz, kMaxFrequencyHz);
+}
+
+std::optional<double> optional_frequency(const TomlSection& section) {
+  return section.optional_in_range("frequency_hz", "Hz", kMinFrequencyHz, kMaxFrequencyHz);
 }
 
 RootAngleSignals read_root_angles(const TomlSection& section, double frequency_hz) {
@@ -51,7 +59,7 @@ KinematicsFile load_kinematics_toml(const std::filesystem::path& file) {
   KinematicsFile k;
   k.name = top.optional_string("name").value_or(file.stem().string());
   top.optional_string("source");
-  k.frequency_hz = top.positive("frequency_hz", "Hz");
+  k.frequency_hz = required_frequency(top);
   k.angles = read_root_angles(top, k.frequency_hz);
   top.reject_unknown_keys();
   return k;
