@@ -6,9 +6,11 @@
 #include <optional>
 
 #include "core/case/input/wing_model_file.hpp"
+#include "core/case/case_warnings.hpp"
 #include "core/case/structure_snapshot.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/coupling/inertial_loads.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/forces_csv.hpp"
@@ -65,6 +67,7 @@ int CaseRun::run_steps(const StepCallback& on_step) {
   AeroSnapshot snapshot;
   int done = 0;
   for (int k = solver_->step(); k < spec_.time.steps; ++k) {
+    throw_if_stop_requested();
     std::optional<CouplingStepReport> coupling;
     if (coupler_)
       coupling = coupler_->iterate(*solver_);
@@ -112,13 +115,8 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   summary.reference_area = solver_->reference_area();
   summary.axes = wind_axes(solver_->config().freestream.velocity());
   summary.rows.reserve(spec_.time.steps);
-  if (coupler_ && spec_.motion.angles.twist)
-    summary.warnings.push_back("[coupling] wing = \"free\": the prescribed twist is not applied (the structure twists the wing)");
+  summary.warnings = case_warnings(spec_);
   const bool flapping = spec_.motion.kind == MotionKind::RootAngles;
-  if (spec_.structure && !flapping)
-    summary.warnings.push_back("[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
-  if (spec_.motion.periodic() && spec_.time.steps * spec_.time.dt < summary.period)
-    summary.warnings.push_back("the run is shorter than one cycle: the statistics cover every step");
 
   const auto start = std::chrono::steady_clock::now();
   ForcesCsvWriter forces(out.file("forces.csv"));
@@ -155,6 +153,11 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   } catch (const NumericalError& e) {
     summary.status = "numerical_error";
     summary.error = e.what();
+  } catch (const Interrupted& e) {  // every row so far is whole: the writers flush row by row
+    summary.status = "interrupted";
+    summary.signal = e.signal();
+    summary.error = std::string(e.what()) + (summary.rows.empty() ? " before the first step" :
+                    " after " + step_label(summary.rows.back().step, summary.rows.back().t));
   }
   if (flapping) {
     const std::size_t first = statistics_window_start(beat_rows.size(), summary.period, summary.dt);

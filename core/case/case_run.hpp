@@ -59,10 +59,13 @@ class CaseRun {
   // The run loop: every step of the case from the solver's current state, in order, until the last step
   // or until `on_step` returns false. Returns the steps committed. Throws NumericalError from the solver
   // or the coupling, or "step N (t = T s): the loads are not finite"; the steps before it were handed on.
+  // Polls the stop request before every step: Interrupted once SIGINT, SIGTERM or SIGHUP has arrived.
   int run_steps(const StepCallback& on_step);
 
-  // Runs every step through run_steps(), writing into `out` (not committed). A NumericalError stops the
-  // run: the summary's status says so and names the step; the files keep every step before it. Call once.
+  // Runs every step through run_steps(), writing into `out` (not committed). A NumericalError or a stop
+  // request (Interrupted, core/common/stop_request.hpp) ends the run: the summary's status says so
+  // ("numerical_error", "interrupted" and the signal) and names the step; the files keep every step
+  // before it, each row whole. Call once.
   RunSummary run(StagedOutput& out, const CaseRunOptions& options);
 
  private:

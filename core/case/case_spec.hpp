@@ -88,6 +88,9 @@ struct TimeSpec {
   double dt = 0.0;  // s
   int steps = 0;    // `cycles` = c gives round(c T / dt) + 1, the last step at t = c T
 };
+// The most steps a run may have, from the case or the command line: a bound on what a run preallocates
+// (the wake grows one row a step).
+inline constexpr int kMaxSteps = 10'000'000;
 
 // [render]: how `flapsim render` and `flapsim view` show the case where their options do not say otherwise.
 struct RenderSpec {

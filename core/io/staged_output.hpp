@@ -1,16 +1,23 @@
 // An output directory that is never left half-written: files go into a hidden staging directory beside
-// the target and are moved into it on commit(). Without commit() the staging directory is removed.
+// the target and are moved into it on commit(). Without commit() the staging directory is removed. A
+// process killed outright (SIGKILL, a power cut) leaves its staging directory behind; the next
+// StagedOutput of the same target finds it by the marker file inside (the target and the process id),
+// removes it once that process is gone, and says so.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace flapsim {
 
 class StagedOutput {
  public:
+  using Note = std::function<void(const std::string&)>;
+
   // Throws InputError naming `target` if it is a file, or if its parent cannot be created or written.
-  explicit StagedOutput(std::filesystem::path target);
+  // `note` hears of each stale staging directory of `target` removed.
+  explicit StagedOutput(std::filesystem::path target, const Note& note = {});
   ~StagedOutput();
   StagedOutput(const StagedOutput&) = delete;
   StagedOutput& operator=(const StagedOutput&) = delete;
@@ -27,6 +34,9 @@ class StagedOutput {
   std::filesystem::path staging_;
   bool committed_ = false;
 };
+
+// The marker a staging directory holds until commit: "<pid>\n<absolute target>\n".
+inline constexpr const char* kStagingMarker = ".flapsim-staging";
 
 // Absolute path of a shipped asset: $FLAPSIM_ASSETS/<relative> if that variable is set, else the
 // source tree's assets/ directory the program was built from.

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/common/errors.hpp"
+
 namespace flapsim {
 
 std::size_t statistics_window_start(std::size_t rows, double period, double dt) {
@@ -66,6 +68,19 @@ void write_summary_json(const std::filesystem::path& file, const RunSummary& run
   std::ofstream out(file);
   out << summary_json(run).dump(2) << '\n';
   if (!out) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+RunRecord read_run_record(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), 0, "cannot read it: is this a directory written by flapsim run?");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  try {
+    if (!j.is_object()) throw std::invalid_argument("not a JSON object");
+    return {j.at("case").at("name").get<std::string>(), j.at("case").at("file").get<std::string>(),
+            j.at("status").get<std::string>(), j.at("steps_completed").get<int>()};
+  } catch (const std::exception&) {  // not an object, a missing field, a field of another type
+    throw InputError(file.string(), 0, "expected the summary.json of a flapsim run (case, status, steps_completed)");
+  }
 }
 
 }  // namespace flapsim

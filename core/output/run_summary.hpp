@@ -19,8 +19,9 @@ namespace flapsim {
 struct RunSummary {
   std::string case_name;
   std::filesystem::path case_file;
-  std::string status = "ok";  // "ok" or "numerical_error"
-  std::string error;          // the NumericalError's message when status is "numerical_error"
+  std::string status = "ok";  // "ok", "numerical_error" or "interrupted"
+  std::string error;          // why it is not "ok": the NumericalError's message, or the signal and step
+  int signal = 0;             // "interrupted": the signal that stopped the run
   double wall_time_s = 0;
   int threads = 1;
   int steps = 0;          // asked for
@@ -41,5 +42,15 @@ std::size_t statistics_window_start(std::size_t rows, double period, double dt);
 
 nlohmann::ordered_json summary_json(const RunSummary& run);  // fields in the order docs/outputs.md shows
 void write_summary_json(const std::filesystem::path& file, const RunSummary& run);
+
+// What a finished run's summary.json says of the run: where it came from and how it ended.
+struct RunRecord {
+  std::string case_name;
+  std::filesystem::path case_file;  // as the run was given it (relative to where it was run)
+  std::string status;               // RunSummary::status
+  int steps_completed = 0;
+};
+// Throws InputError naming the file when it is missing, not JSON, or lacks these fields.
+RunRecord read_run_record(const std::filesystem::path& summary_json_file);
 
 }  // namespace flapsim

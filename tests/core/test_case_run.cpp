@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <vector>
 
 #include "core/case/case_run.hpp"
+#include "core/case/case_warnings.hpp"
+#include "core/common/stop_request.hpp"
+#include "core/io/csv_table.hpp"
 #include "tests/core/test_case_files.hpp"
 #include "tests/support/small_flap_case.hpp"
 
@@ -126,6 +130,50 @@ TEST(RunSteps, HandsOnWhatTheRunWrites) {
     EXPECT_EQ(summary.rows[k].columns(), handed[k].columns()) << "step " << k;
     EXPECT_EQ(phi[k], spec.motion.angles.phi->at(handed[k].t).value);  // the wing-beat row of the same step
   }
+}
+
+// A signal while a StopRequest exists ends the run before the next step: the summary says "interrupted"
+// with the signal and the last step, and the files hold every step before it, each row whole.
+TEST(CaseRun, AStopRequestEndsTheRunWithTheStepsSoFar) {
+  testing::ScratchDir dir;
+  StagedOutput out(dir.path() / "run");
+  CaseRun run(spec_with(""));
+  CaseRunOptions options;
+  options.on_step = [](int done) {
+    if (done == 3) std::raise(SIGHUP);
+  };
+  const StopRequest stop;
+  const RunSummary summary = run.run(out, options);
+  EXPECT_EQ(summary.status, "interrupted");
+  EXPECT_EQ(summary.signal, SIGHUP);
+  EXPECT_EQ(summary.error, "interrupted by SIGHUP after step 2 (t = 0.004 s)");
+  EXPECT_EQ(summary.rows.size(), 3u);  // steps 0, 1, 2 of 7
+  EXPECT_EQ(CsvTable::read(out.file("forces.csv").string()).rows(), 3u);
+}
+
+TEST(RunSteps, WithoutAStopRequestASignalIsNotPolled) {
+  EXPECT_NO_THROW(throw_if_stop_requested());  // no request: nothing recorded, nothing thrown
+}
+
+// What a run can know before its first step (docs/outputs.md): one step of a root-angle motion leaves the
+// wing-beat plot without its two points; a dt above half the period cannot follow the motion.
+TEST(CaseWarnings, TooFewStepsForTheWingBeatAreFoundBeforeTheRun) {
+  CaseSpec one = parse_case(test_support::small_flap_case_toml(1), "/cases/flap.toml");  // 10 Hz, 8 steps a beat
+  EXPECT_EQ(last_period_steps(one), 9);  // t = 0 .. T: 9 steps of T/8
+  EXPECT_TRUE(case_warnings(one).empty());
+  one.time.steps = 1;
+  EXPECT_EQ(last_period_steps(one), 1);
+  EXPECT_EQ(case_warnings(one), (std::vector<std::string>{
+                                    "the run is shorter than one cycle: the statistics cover every step",
+                                    "the last wing beat has 1 step: wing_beat.png needs two, so there will be none"}));
+  CaseSpec coarse = parse_case(test_support::small_flap_case_toml(3), "/cases/flap.toml");
+  coarse.time.dt = 0.15;  // 1.5 periods of 0.1 s
+  EXPECT_EQ(last_period_steps(coarse), 1);
+  const std::vector<std::string> w = case_warnings(coarse);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0], "[time] dt = 0.15 s is more than half the motion's period (0.1 s): fewer than two steps a period "
+                  "cannot follow the motion");
+  EXPECT_EQ(w[1], "the last wing beat has 1 step: wing_beat.png needs two, so there will be none");
 }
 
 }  // namespace

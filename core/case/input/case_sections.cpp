@@ -10,8 +10,6 @@
 namespace flapsim {
 namespace {
 
-constexpr long kMaxSteps = 10'000'000;  // a bound on what a run preallocates (the wake grows one row a step)
-
 double non_negative(const TomlSection& s, std::string_view key, std::string_view unit) {
   const double v = s.number(key);
   if (v < 0) s.fail(key, "expected a non-negative number (" + std::string(unit) + "), got " + format_number(v));
