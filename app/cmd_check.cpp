@@ -1,11 +1,14 @@
 // `flapsim check CASE.toml`: reads and validates a case, builds its geometry and motion, and prints what
-// it describes, without running it. A bad case prints its one-line error and exits 2.
+// it describes and where `flapsim run` would write it, without running it; then, on stderr, the warnings
+// the run would start with (core/case/case_warnings.hpp). A bad case prints its one-line error and exits 2.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/output_dir.hpp"
 #include "core/case/case_run.hpp"
+#include "core/case/case_warnings.hpp"
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
 
@@ -48,6 +51,9 @@ int check(const std::string& case_file) {
   const auto& w = spec.wing;
   const auto& t = spec.time;
   std::printf("case      %s (%s)\n", spec.name.c_str(), spec.file.string().c_str());
+  const std::string dir = safe_file_name(spec.name);
+  std::printf("output    %s\n", dir.empty() ? "none but -o DIR: the case's name makes no directory name"
+                                             : ("out/" + dir + " (unless -o DIR)").c_str());
   std::printf("planform  %s, %s, span %s m per wing, root chord %s m, area %s m^2 (all wings)\n",
               name_of(kPlanformNames, w.planform), w.symmetric ? "symmetric pair" : "one wing", g(model.planform.span()).c_str(),
               g(model.planform.chord(0.0)).c_str(), g(model.reference_area()).c_str());
@@ -82,6 +88,7 @@ int check(const std::string& case_file) {
                   c.spline.kind == SplineKind::FiniteSurface ? "finite surface" : "infinite plate", g(c.tolerance).c_str(),
                   c.max_iterations, c.stop_on_nonconvergence ? "stop if a step does not converge" : "continue past a step that does not converge");
   }
+  for (const std::string& warning : case_warnings(spec)) std::fprintf(stderr, "flapsim: warning: %s\n", warning.c_str());
   return kExitOk;
 }
 
@@ -90,7 +97,7 @@ int check(const std::string& case_file) {
 void register_check_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check", "Validate a case file and print what it describes, without running it");
   static std::string case_file;
-  cmd->add_option("case", case_file, "The case file (CASE.toml)")->required();
+  cmd->add_option("case", case_file, "The case file (CASE.toml)")->required()->type_name("CASE");
   cmd->callback([&action] { action = [] { return check(case_file); }; });
 }
 

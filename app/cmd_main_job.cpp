@@ -1,7 +1,7 @@
 // `flapsim` with no command: the main job on the built-in moth. The paper's figure set and its contact
-// sheet into ./flapsim-out/ (`flapsim figures`), then two wing beats of the forced moth pair and its wake
-// drawn into flapsim-out/wake/ as PNG frames and flapsim-out/wake/manduca_forced.mp4 (`flapsim render
-// --video`).
+// sheet into out/figures/ (`flapsim figures`), then two wing beats of the forced moth pair and its wake
+// drawn into out/manduca_forced/ as PNG frames and out/manduca_forced/manduca_forced.mp4 (`flapsim
+// render --video`): the directories those commands choose themselves (app/output_dir.hpp).
 #include "app/commands.hpp"
 #include "app/draw/render_job.hpp"
 #include "app/figure.hpp"
@@ -14,7 +14,6 @@ int main_job() {
   if (const int status = draw_figures(FiguresRequest{}); status != kExitOk) return status;
   RenderRequest wake;
   wake.case_file = asset_path("cases/manduca_forced.toml").string();
-  wake.output_dir = "flapsim-out/wake";
   wake.cycles = 2;
   wake.video = true;
   return render_case(wake);

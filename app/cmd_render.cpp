@@ -1,5 +1,6 @@
 // `flapsim render CASE.toml -o DIR`: runs the case into DIR (as `flapsim run`) and draws its frames,
 // DIR/frames/frame_NNNNN.png, sampled by simulation time (docs/rendering.md).
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/draw/render_job.hpp"
 #include "core/common/format.hpp"
@@ -13,29 +14,37 @@ void register_render_command(CLI::App& app, Action& action) {
       "DIR/frames/frame_NNNNN.png. Frame k shows simulation time t_k = k / (fps * slowdown), from the last "
       "step at or before t_k; colour ranges and the camera are fixed over the whole animation.");
   static RenderRequest r;
-  cmd->add_option("case", r.case_file, "The case file (CASE.toml)")->required();
-  cmd->add_option("-o,--output", r.output_dir, "Output directory (default: out/<case name>)");
-  cmd->add_option("--fps", r.fps, "Frames per second of video")->capture_default_str();
+  cmd->add_option("case", r.case_file, "The case file (CASE.toml)")->required()->type_name("CASE");
+  add_output_option(cmd, r.output_dir, "out/<case name>");
+  cmd->add_option("--fps", r.fps, "Frames per second of video")->capture_default_str()->type_name("FPS");
   cmd->add_option("--slowdown", r.slowdown,
-                  "Simulation seconds are stretched this much on screen (default: one wing beat in 1.5 s)");
-  cmd->add_option("--size", r.size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
+                  "Simulation seconds are stretched this much on screen (default: one wing beat in 1.5 s)")
+      ->type_name("X");
+  add_size_option(cmd, r.size, "Image");
   cmd->add_option("--field", r.field,
-                  "Colour of the wing: " + joined_names(kWingFieldNames) + " (default: the case's [render] field, else delta_cp)");
+                  "Colour of the wing: " + joined_names(kWingFieldNames) +
+                      " (default: the case's [render] field, else delta_cp)")
+      ->type_name("FIELD");
   cmd->add_option("--camera", r.camera,
-                  "Camera preset: " + name_list(camera_preset_names()) + " (default: the case's [render] camera, else iso)");
-  cmd->add_option("--azimuth-deg", r.azimuth_deg, "Camera azimuth, deg: 0 from ahead, 90 from the right wing");
-  cmd->add_option("--elevation-deg", r.elevation_deg, "Camera elevation, deg: positive from above");
-  cmd->add_option("--distance", r.distance, "Camera distance, times the one that frames the wings and wake (default 1)");
+                  "Camera preset: " + name_list(camera_preset_names()) +
+                      " (default: the case's [render] camera, else iso)")
+      ->type_name("PRESET");
+  cmd->add_option("--azimuth-deg", r.azimuth_deg, "Camera azimuth, deg: 0 from ahead, 90 from the right wing")
+      ->type_name("DEG");
+  cmd->add_option("--elevation-deg", r.elevation_deg, "Camera elevation, deg: positive from above")->type_name("DEG");
+  cmd->add_option("--distance", r.distance, "Camera distance, times the one that frames the wings and wake (default 1)")
+      ->type_name("X");
   cmd->add_flag("!--no-panels", r.panels, "No panel (case, time, step, force history)");
   cmd->add_flag("!--no-wake", r.wake, "Do not draw the wake");
   cmd->add_flag("!--no-veins", r.veins, "Do not draw the veins of a case with [structure]");
   cmd->add_flag("!--no-nodes", r.nodes, "Do not draw the structural nodes of a case with [structure]");
-  cmd->add_option("--gl", r.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();
-  cmd->add_option("--cycles", r.cycles, "Run this many wing beats instead of the case's length");
-  cmd->add_option("--duration", r.duration_s, "Run this many seconds instead of the case's length");
-  cmd->add_option("--threads", r.threads, "OpenMP threads (default: every core)")->check(CLI::PositiveNumber);
+  add_gl_option(cmd, r.gl);
+  cmd->add_option("--cycles", r.cycles, "Run this many wing beats (periods of the motion) instead of the case's length")
+      ->type_name("BEATS");
+  cmd->add_option("--duration", r.duration_s, "Run this many seconds instead of the case's length")->type_name("S");
+  add_threads_option(cmd, r.threads);
   cmd->add_flag("--video", r.video, "Also write DIR/<case name>.mp4 (H.264; --fps a whole number, even --size)");
-  cmd->add_flag("-q,--quiet", r.quiet, "No progress bars, no closing line");
+  add_quiet_flag(cmd, r.quiet);
   cmd->callback([&action] { action = [] { return render_case(r); }; });
 }
 

@@ -1,18 +1,21 @@
 // `flapsim run CASE.toml -o DIR`: validates the case fully, then runs it through the solver into DIR:
 // forces.csv, snapshots.bin, summary.json, for root-angle motions wing_beat.csv and its plot wing_beat.png
-// and, with --vtk, the ParaView files vtk/ (docs/outputs.md). A bad
-// case exits 2 and creates no DIR; a numerical failure exits 3 with every step before it kept in DIR.
-#include <omp.h>
-
+// and, with --vtk, the ParaView files vtk/ (docs/outputs.md). A bad case exits 2 and creates no DIR; a
+// numerical failure exits 3 and Ctrl-C (SIGINT, SIGTERM, SIGHUP) 128 + the signal, each with every step
+// before it kept in DIR. A plot that cannot be drawn is a warning: the results stay.
 #include <cstdio>
 #include <string>
 
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/draw/wing_beat_plot.hpp"
+#include "app/output_dir.hpp"
 #include "app/progress.hpp"
-#include "core/case/case_run.hpp"
+#include "app/run_job.hpp"
+#include "core/case/case_warnings.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/output/vtk_export.hpp"
 
 namespace flapsim::app {
@@ -20,58 +23,50 @@ namespace {
 
 struct RunArgs {
   std::string case_file;
-  std::string out_dir;  // default: out/<case name>
-  bool quiet = false;
-  int threads = 0;      // 0: every core (OpenMP's default)
+  std::filesystem::path out_dir;  // default: out/<case name>
+  RunJobOptions job;
   int steps = 0;        // 0: the case's
-  bool snapshots = true;
   bool vtk = false;     // convert snapshots.bin into vtk/ after the run
   bool plot = true;     // wing_beat.png for a root-angle motion
-  int fault_step = -1;
 };
 
+// DIR/wing_beat.png, listed in the summary; any failure is a warning in the summary and on stderr.
+void add_wing_beat_plot(const StagedOutput& out, const CaseRun& run, RunSummary& summary) {
+  try {
+    write_wing_beat_plot(out.file("wing_beat.csv").parent_path(), summary.case_name, run.spec().motion.period());
+    summary.outputs.insert(summary.outputs.end() - 1, "wing_beat.png");  // before summary.json, the last
+  } catch (const std::exception& e) {  // the numbers are what matters: say why there is no picture, go on
+    summary.warnings.push_back(std::string("no wing_beat.png: ") + e.what());
+    std::fprintf(stderr, "flapsim: warning: %s\n", summary.warnings.back().c_str());
+  }
+  write_summary_json(out.file("summary.json"), summary);
+}
+
 int run(const RunArgs& args) {
-  if (args.vtk && !args.snapshots)
+  if (args.vtk && !args.job.snapshots)
     throw InputError("--vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off");
   CaseSpec spec = load_case(args.case_file);
   if (args.steps > 0) spec.time.steps = args.steps;
   CaseRun case_run(std::move(spec));  // everything validated here, before any output exists
-  if (args.threads > 0) omp_set_num_threads(args.threads);
-
-  const std::string dir = args.out_dir.empty() ? "out/" + case_run.spec().name : args.out_dir;
-  StagedOutput out(dir);
-  ProgressBar bar(case_run.spec().time.steps, !args.quiet);
-  CaseRunOptions options;
-  options.snapshots = args.snapshots;
-  options.threads = omp_get_max_threads();
-  options.on_step = [&bar](int done) { bar.update(done); };
-  options.fault_step = args.fault_step;
-  RunSummary summary = case_run.run(out, options);
-  bar.finish();
-  if (args.plot && summary.wing_beat && !summary.rows.empty()) {
-    try {
-      write_wing_beat_plot(out.file("wing_beat.csv").parent_path(), summary.case_name, case_run.spec().motion.period());
-      summary.outputs.insert(summary.outputs.end() - 1, "wing_beat.png");  // before summary.json, the last
-      write_summary_json(out.file("summary.json"), summary);
-    } catch (const Unavailable& e) {  // the numbers are what matters: say why there is no picture and go on
-      std::fprintf(stderr, "flapsim: no wing_beat.png: %s\n", e.what());
+  const std::filesystem::path dir = output_dir(args.out_dir, case_run.spec().name, case_run.spec().file.string());
+  const StopRequest stop;
+  StagedOutput out(dir, print_note);
+  RunSummary summary = run_into(case_run, out, args.job);
+  const bool finished = summary.status == "ok";
+  if (finished || summary.status == "numerical_error") {  // an interrupted run ends now
+    const bool plottable = summary.rows.size() >= 2 && last_period_steps(case_run.spec()) >= 2;  // else warned
+    if (args.plot && summary.wing_beat && plottable) add_wing_beat_plot(out, case_run, summary);
+    if (args.vtk) {
+      write_vtk_series(out.file("snapshots.bin"), out);
+      if (!case_run.spec().wing.model.empty())
+        write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"));
     }
   }
-  if (args.vtk) {
-    write_vtk_series(out.file("snapshots.bin"), out);
-    if (!case_run.spec().wing.model.empty())
-      write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"));
-  }
   out.commit();
-
-  if (summary.status != "ok") {
-    std::fprintf(stderr, "flapsim: numerical error: %s; the %zu steps before it are in %s\n", summary.error.c_str(),
-                 summary.rows.size(), dir.c_str());
-    return kExitNumericalError;
-  }
-  if (!args.quiet)
+  if (!finished) return unfinished_run_status(summary, dir);
+  if (!args.job.quiet)
     std::printf("%s: %zu steps in %s -> %s\n", summary.case_name.c_str(), summary.rows.size(),
-                format_duration(summary.wall_time_s).c_str(), dir.c_str());
+                format_duration(summary.wall_time_s).c_str(), dir.string().c_str());
   return kExitOk;
 }
 
@@ -80,16 +75,17 @@ int run(const RunArgs& args) {
 void register_run_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("run", "Run a case and write forces.csv, snapshots.bin and summary.json into DIR");
   static RunArgs args;
-  cmd->add_option("case", args.case_file, "The case file (CASE.toml)")->required();
-  cmd->add_option("-o,--output", args.out_dir, "Output directory (default: out/<case name>)");
-  cmd->add_flag("-q,--quiet", args.quiet, "No progress bar, no closing line");
-  cmd->add_option("--threads", args.threads, "OpenMP threads (default: every core)")->check(CLI::PositiveNumber);
-  cmd->add_option("--steps", args.steps, "Run this many steps instead of the case's")->check(CLI::PositiveNumber);
-  cmd->add_flag("!--no-snapshots", args.snapshots, "Do not write snapshots.bin");
+  cmd->add_option("case", args.case_file, "The case file (CASE.toml)")->required()->type_name("CASE");
+  add_output_option(cmd, args.out_dir, "out/<case name>");
+  add_quiet_flag(cmd, args.job.quiet);
+  add_threads_option(cmd, args.job.threads);
+  cmd->add_option("--steps", args.steps, "Run this many steps instead of the case's")
+      ->check(integer_in(1, kMaxSteps))->type_name("N");
+  cmd->add_flag("!--no-snapshots", args.job.snapshots, "Do not write snapshots.bin");
   cmd->add_flag("!--no-plot", args.plot, "Do not draw wing_beat.png (root-angle motions)");
   cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
-  cmd->add_option("--fault-step", args.fault_step)->group("");
+  cmd->add_option("--fault-step", args.job.fault_step)->group("");
   cmd->callback([&action] { action = [] { return run(args); }; });
 }
 

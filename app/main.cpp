@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/stop_request.hpp"
@@ -13,7 +14,8 @@ int main(int argc, char** argv) {
                "insect wings, drawn offscreen.\nWith no command, runs the main job on the built-in Manduca "
                "sexta case.",
                "flapsim"};
-  app.set_version_flag("--version", FLAPSIM_VERSION);
+  app.formatter(std::make_shared<HelpFormatter>());  // before the commands: they take the parent's
+  app.set_version_flag("--version", "flapsim " FLAPSIM_VERSION, "Print the version and exit");
   app.require_subcommand(0, 1);
   Action action;
   register_main_job(app, action);
@@ -27,7 +29,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return report_parse_error(app, e);
   }
   try {
     return action ? action() : kExitOk;

@@ -5,6 +5,8 @@
 
 #include "app/commands.hpp"
 #include "app/figure.hpp"
+#include "app/output_dir.hpp"
+#include "app/progress.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/io/staged_output.hpp"
@@ -32,21 +34,25 @@ int animate_mode(const ModesResult& result, const ModeAnimation& a, const std::f
   const Mode& mode = result.modes[a.mode - 1];
   const double exaggeration = 0.25 * result.model.wing.planform.span();  // as the modes figure draws it
   const std::string name = "mode_" + std::to_string(a.mode);
-  StagedOutput out(dir);
+  StagedOutput out(dir, print_note);
   try {
     render::OffscreenRenderer renderer(render::parse_gl_backend(a.gl, "--gl"), size.first, size.second);
+    render::write_png(renderer.render(scene::modes_figure_scene(result.model, result.modes)), out.file("modes.png"));
     render::PngSequenceSink frames(out.file(name + "/frames"));
     render::VideoSink video(out.file(name + ".mp4"), size.first, size.second, a.fps);
     const StopRequest stop;
-    const int total = a.cycles * a.frames_per_cycle;
+    const int total = a.periods * a.frames_per_period;
+    Progress progress(name + " frames", total, !a.quiet);
     for (int k = 0; k < total; ++k) {
       stop.throw_if_requested();
-      const double phase = 2 * std::numbers::pi * k / a.frames_per_cycle;
+      const double phase = 2 * std::numbers::pi * k / a.frames_per_period;
       const render::Image image = renderer.render(scene::mode_scene(result.model, mode, exaggeration, phase));
       const double t = static_cast<double>(k) / a.fps;  // video time: the oscillation slowed down
       frames.add(image, t);
       video.add(image, t);
+      progress.update(k + 1);
     }
+    progress.finish();
     video.finish();
     out.commit();
     return total;

@@ -1,6 +1,7 @@
-// `flapsim modes --animate K`: mode K oscillating, drawn into DIR/mode_K/ as PNG frames and DIR/mode_K.mp4.
-// The oscillation is shown slowed down: one period of the mode lasts `frames_per_cycle` frames, whatever its
-// frequency (the panel names it).
+// `flapsim modes --animate K`: mode K oscillating, drawn into DIR/mode_K/ as PNG frames and DIR/mode_K.mp4,
+// and the figure of the modes found (the `modes` figure, Fig. 3) as DIR/modes.png. The oscillation is
+// shown slowed down: one period of the mode lasts `frames_per_period` frames, whatever its frequency (the
+// panel names it).
 #pragma once
 
 #include <filesystem>
@@ -12,11 +13,12 @@ namespace flapsim::app {
 
 struct ModeAnimation {
   int mode = 1;                    // 1-based, as in modes.csv
-  int cycles = 2;
-  int frames_per_cycle = 30;
+  int periods = 2;                 // of the mode's oscillation
+  int frames_per_period = 30;
   int fps = 30;
   std::string size = "1280x720";  // WIDTHxHEIGHT, even for the video
   std::string gl = "auto";
+  bool quiet = false;             // no progress
 };
 
 // Throws InputError for a bad option (checked before any drawing: the mode number against the modes

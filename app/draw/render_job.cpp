@@ -1,7 +1,5 @@
 #include "app/draw/render_job.hpp"
 
-#include <omp.h>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -9,7 +7,9 @@
 
 #include "app/commands.hpp"
 #include "app/figure.hpp"
+#include "app/output_dir.hpp"
 #include "app/progress.hpp"
+#include "app/run_job.hpp"
 #include "core/case/case_panel.hpp"
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
@@ -77,46 +77,56 @@ CaseSpec load_with_length(const RenderRequest& r) {
   if (r.cycles && !spec.motion.periodic())
     throw InputError("--cycles: the case's motion is not periodic; give --duration instead");
   const std::optional<double> length = r.cycles ? std::optional(*r.cycles * spec.motion.period()) : r.duration_s;
-  if (length) spec.time.steps = static_cast<int>(std::lround(*length / spec.time.dt)) + 1;
+  if (!length) return spec;
+  const double steps = std::round(*length / spec.time.dt) + 1;
+  if (steps > kMaxSteps)
+    throw InputError(std::string(r.cycles ? "--cycles" : "--duration") + ": " + format_number(steps) +
+                     " steps of the case's dt, expected at most " + std::to_string(kMaxSteps));
+  spec.time.steps = static_cast<int>(steps);
   return spec;
+}
+
+// DIR/<case name>.mp4, the name made a safe file name (a case's name never makes a path).
+std::string video_name(const CaseSpec& spec) {
+  const std::string name = safe_file_name(spec.name);
+  return (name.empty() ? std::string("video") : name) + ".mp4";
 }
 
 // Where the frames go: the PNG sequence and, with --video, the MP4 file.
 std::vector<std::unique_ptr<render::FrameSink>> make_sinks(const StagedOutput& out, const RenderRequest& request,
-                                                           const RenderSettings& settings, const std::string& name) {
+                                                           const RenderSettings& settings, const std::string& video) {
   std::vector<std::unique_ptr<render::FrameSink>> sinks;
   sinks.push_back(std::make_unique<render::PngSequenceSink>(out.file("frames")));
   if (request.video)
-    sinks.push_back(std::make_unique<render::VideoSink>(out.file(name + ".mp4"), settings.width, settings.height,
+    sinks.push_back(std::make_unique<render::VideoSink>(out.file(video), settings.width, settings.height,
                                                         static_cast<int>(request.fps)));
   return sinks;
 }
 
 // Draws the frames of `schedule` from the run's snapshots.bin, with colour ranges and camera fixed by
-// every frame of it, into every sink. Returns the frames drawn.
+// every frame of it, into every sink, until the schedule or the run's steps end or a stop is requested.
+// Returns the frames drawn.
 int draw_frames(const SnapshotReader& reader, const std::vector<scene::FrameTime>& schedule,
-                scene::WingSceneOptions options,
-                render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<render::FrameSink>>& sinks,
-                const StopRequest& stop, bool quiet) {
+                scene::WingSceneOptions options, render::OffscreenRenderer& renderer,
+                std::vector<std::unique_ptr<render::FrameSink>>& sinks, const StopRequest& stop, bool quiet) {
   const nlohmann::json& metadata = reader.metadata();
   const auto snapshot = [&](std::size_t step) { return aero_snapshot(reader.frame(step), metadata); };
   scene::WingSceneScaler scaler(options.field);
   for (std::size_t k = 0; k < reader.frames(); ++k) scaler.add(snapshot(k));
   const scene::WingSceneScales scales = scaler.scales();
 
-  ProgressBar bar(static_cast<int>(schedule.size()), !quiet);
+  Progress progress("frames", static_cast<int>(schedule.size()), !quiet);
   int drawn = 0;
   for (const scene::FrameTime& frame : schedule) {
-    if (static_cast<std::size_t>(frame.step) >= reader.frames()) break;  // a run stopped early
-    stop.throw_if_requested();
+    if (static_cast<std::size_t>(frame.step) >= reader.frames() || stop.requested()) break;  // a run stopped early
     if (options.panel) options.panel->plot->cursor_x = frame.t;
     scene::Scene s = scene::wing_scene(snapshot(frame.step), options, scales);
     s.time = frame.t;
     const render::Image image = renderer.render(s);
     for (auto& sink : sinks) sink->add(image, frame.t);
-    bar.update(++drawn);
+    progress.update(++drawn);
   }
-  bar.finish();
+  progress.finish();
   if (drawn > 0)
     for (auto& sink : sinks) sink->finish();
   return drawn;
@@ -131,8 +141,9 @@ int render_case(const RenderRequest& request) {
   const double slowdown = request.slowdown.value_or(
       scene::default_slowdown(spec.motion.periodic() ? std::optional(spec.motion.period()) : std::nullopt));
   const std::vector<scene::FrameTime> schedule = scene::frame_schedule(spec.time.dt, spec.time.steps, request.fps, slowdown);
-  const std::filesystem::path dir = request.output_dir.empty() ? std::filesystem::path("out") / spec.name : request.output_dir;
-  StagedOutput out(dir);
+  const std::filesystem::path dir = output_dir(request.output_dir, spec.name, spec.file.string());
+  const StopRequest stop;
+  StagedOutput out(dir, print_note);
   std::unique_ptr<render::OffscreenRenderer> renderer;
   try {
     renderer = std::make_unique<render::OffscreenRenderer>(settings.backend, settings.width, settings.height);
@@ -142,42 +153,35 @@ int render_case(const RenderRequest& request) {
   if (!request.quiet) std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer->context().description().c_str());
   std::vector<std::unique_ptr<render::FrameSink>> sinks;
   try {
-    sinks = make_sinks(out, request, settings, spec.name);
+    sinks = make_sinks(out, request, settings, video_name(spec));
   } catch (const render::VideoUnavailable& e) {
     throw Unavailable(e.what());
   }
-  const StopRequest stop;
 
-  if (request.threads > 0) omp_set_num_threads(request.threads);
-  ProgressBar run_bar(spec.time.steps, !request.quiet);
-  CaseRunOptions run_options;
-  run_options.threads = omp_get_max_threads();
-  run_options.on_step = [&run_bar, &stop](int done) {
-    run_bar.update(done);
-    stop.throw_if_requested();
-  };
-  const RunSummary summary = case_run.run(out, run_options);
-  run_bar.finish();
-
+  const RunSummary summary =
+      run_into(case_run, out, {.quiet = request.quiet, .threads = request.threads, .snapshots = true});
   settings.scene.freestream = case_run.solver().config().freestream.velocity();
   if (request.panels) {
     settings.scene.panel = scene::Panel{spec.name, case_panel_rows(spec), {}, scene::force_history_plot(summary.rows)};
   }
   int drawn = 0;
-  if (!summary.rows.empty()) {
+  if (!summary.rows.empty() && summary.status != "interrupted") {
     const SnapshotReader reader(out.file("snapshots.bin"));
     drawn = draw_frames(reader, schedule, settings.scene, *renderer, sinks, stop, request.quiet);
   }
+  sinks.clear();  // a video that got no frame leaves no partial file in DIR
   out.commit();
-  if (summary.status != "ok") {
-    std::fprintf(stderr, "flapsim: numerical error: %s; the %zu steps before it and %d frames are in %s\n",
-                 summary.error.c_str(), summary.rows.size(), drawn, dir.string().c_str());
-    return kExitNumericalError;
+  const std::string frames = " and " + std::to_string(drawn) + " frames";
+  if (summary.status != "ok") return unfinished_run_status(summary, dir, frames);
+  if (stop.requested()) {  // while drawing: the run is whole, the frames (and video) end where it stopped
+    std::fprintf(stderr, "flapsim: interrupted by %s while drawing; the run%s are in %s\n",
+                 signal_name(stop.signal()), frames.c_str(), dir.string().c_str());
+    return 128 + stop.signal();
   }
   if (!request.quiet) {
     std::printf("%s: %zu steps, %d frames (%g fps, slowdown %.3g) -> %s\n", spec.name.c_str(), summary.rows.size(),
                 drawn, request.fps, slowdown, (dir / "frames").string().c_str());
-    if (request.video) std::printf("video -> %s\n", (dir / (spec.name + ".mp4")).string().c_str());
+    if (request.video) std::printf("video -> %s\n", (dir / video_name(spec)).string().c_str());
   }
   return kExitOk;
 }

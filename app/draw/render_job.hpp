@@ -10,7 +10,7 @@ namespace flapsim::app {
 
 struct RenderRequest {
   std::string case_file;
-  std::filesystem::path output_dir;  // default: out/<case name>
+  std::filesystem::path output_dir;  // default: out/<case name> (app/output_dir.hpp)
   double fps = 30;
   std::optional<double> slowdown;    // default: one period lasts 1.5 s of video (scene::default_slowdown)
   std::string size = "1280x720";     // WIDTHxHEIGHT, pixels
@@ -32,8 +32,9 @@ struct RenderRequest {
 // Checks the case, every option and DIR before any work (InputError naming the option), then runs and
 // draws. Returns the exit status: kExitNumericalError when the run stops early (the steps before it are
 // kept and drawn). Throws Unavailable (app/commands.hpp) when no GL context or H.264 encoder can be made
-// (nothing written). Ctrl-C stops between steps and frames (Interrupted, nothing written: no DIR, no
-// partial video).
+// (nothing written). Ctrl-C (SIGINT, SIGTERM, SIGHUP) during the run keeps the steps so far, as `flapsim
+// run` does, and draws nothing; during the drawing it keeps the whole run and the frames drawn so far
+// (the video, too, ends there); either way the exit status is 128 + the signal.
 int render_case(const RenderRequest& request);
 
 }  // namespace flapsim::app

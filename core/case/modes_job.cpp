@@ -36,9 +36,18 @@ StructureOptions modes_job_options(const ModesJob& job) {
   return options;
 }
 
-ModesResult run_modes_job(const ModesJob& job) {
+std::string modes_job_name(const ModesJob& job) {
+  if (job.input == "moth") return "moth";
+  const std::filesystem::path file(job.input);
+  const toml::table root = parse_toml_file(file.string());
+  const TomlSection top(root, file.string(), "");
+  if (top.has("nodes")) return std::filesystem::absolute(file).parent_path().filename().string();
+  return top.optional_string("name").value_or(file.stem().string());
+}
+
+ModesResult run_modes_job(const ModesJob& job, const StagedOutput::Note& note) {
   const StructureOptions options = modes_job_options(job);
-  StagedOutput out(job.output_dir);
+  StagedOutput out(job.output_dir, note);
   ModesResult result{assemble_fe_model(load_wing_model(options.model), options), {}};
   result.modes = modal_analysis(result.model, {.modes = options.modes});
   write_modes_csv(out.file("modes.csv"), result.modes);

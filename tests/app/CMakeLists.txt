@@ -1,7 +1,9 @@
-# CLI tests: run the built `flapsim` program as a user would (exit status, stderr, output directory), and
-# unit tests of the app's own helpers (progress bar text, from flapsim_app).
-add_executable(flapsim_cli_tests test_cli.cpp test_progress.cpp)
-target_link_libraries(flapsim_cli_tests PRIVATE flapsim_app GTest::gtest GTest::gtest_main)
+# CLI tests: run the built `flapsim` program as a user would (exit status, stderr, output directory, signals,
+# a terminal), and unit tests of the app's own helpers (help text, option checks, output directories,
+# progress text, from flapsim_app).
+add_executable(flapsim_cli_tests test_cli.cpp test_cli_options.cpp test_cli_signals.cpp test_command_line.cpp
+                                 test_progress.cpp)
+target_link_libraries(flapsim_cli_tests PRIVATE flapsim_app GTest::gtest GTest::gtest_main util)  # util: forkpty
 target_compile_definitions(flapsim_cli_tests PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>"
                                                      FLAPSIM_CASES_DIR="${PROJECT_SOURCE_DIR}/assets/cases")
 add_dependencies(flapsim_cli_tests flapsim)

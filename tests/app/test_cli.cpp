@@ -59,11 +59,12 @@ class Cli : public ::testing::Test {
     return dir_ / name;
   }
 
-  // Runs `flapsim <args>` with stdout and stderr captured; stdin and stderr are not terminals.
+  // Runs `flapsim <args>` in the scratch directory with stdout and stderr captured; stdin and stderr are
+  // not terminals.
   Result flapsim(const std::string& args) const {
     const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
-    const std::string command = std::string("'") + FLAPSIM_BINARY + "' " + args + " </dev/null >'" + out.string() +
-                                "' 2>'" + err.string() + "'";
+    const std::string command = "cd '" + dir_.string() + "' && '" + FLAPSIM_BINARY + "' " + args + " </dev/null >'" +
+                                out.string() + "' 2>'" + err.string() + "'";
     const int raw = std::system(command.c_str());
     Result r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -74,10 +75,10 @@ class Cli : public ::testing::Test {
     return r;
   }
 
-  // Nothing but the captured-output files and `keep` may be in the scratch directory (no output or
-  // staging directory left behind).
-  void expect_no_output_besides(const std::vector<std::string>& keep) const {
-    for (const auto& entry : fs::directory_iterator(dir_)) {
+  // Nothing but the captured-output files and `keep` may be in `dir` (the scratch directory unless said:
+  // no output or staging directory left behind).
+  void expect_no_output_besides(const std::vector<std::string>& keep, fs::path dir = {}) const {
+    for (const auto& entry : fs::directory_iterator(dir.empty() ? dir_ : dir)) {
       const std::string name = entry.path().filename().string();
       EXPECT_TRUE(std::find(keep.begin(), keep.end(), name) != keep.end()) << "left behind: " << name;
     }
@@ -117,7 +118,8 @@ TEST_F(Cli, CheckAcceptsEveryShippedCase) {
     ++cases;
     const Result r = flapsim("check '" + entry.path().string() + "'");
     EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.err;
-    EXPECT_EQ(r.err, "") << entry.path();
+    for (const std::string& line : lines_of(r.err))  // what the run would warn of before step 0, if anything
+      EXPECT_EQ(line.rfind("flapsim: warning: ", 0), 0u) << entry.path() << ": " << line;
     EXPECT_NE(r.out.find("planform  "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("time      dt "), std::string::npos) << r.out;
   }
@@ -257,7 +259,8 @@ TEST_F(Cli, StepsOptionOverridesTheCaseAndQuietPrintsNothing) {
   const Result r = flapsim("run '" + case_file.string() + "' --quiet --no-snapshots --steps 3 -o '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.err, "flapsim: warning: the run is shorter than one cycle: the statistics cover every step\n");  // quiet
+                                                                                                        // or not
   EXPECT_EQ(lines_of(read_all(out / "forces.csv")).size(), 4u);
   EXPECT_FALSE(fs::exists(out / "snapshots.bin"));
   const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
@@ -306,9 +309,10 @@ TEST_F(Cli, FreeWingStepThatDoesNotConvergeCanStopTheRun) {
   const Result r = flapsim("run '" + case_file.string() + "' -q -o '" + out.string() + "'");
   EXPECT_EQ(r.status, 3);
   const auto err = lines_of(r.err);
-  ASSERT_EQ(err.size(), 1u) << r.err;
-  EXPECT_NE(err[0].find("step 0 (t = 0 s): the free-wing iteration did not converge in 2 iterations (tolerance 1e-12); "
-                        "force increments "), std::string::npos) << err[0];
+  ASSERT_EQ(err.size(), 3u) << r.err;  // the warnings before step 0 (the twist, half a beat), then the error
+  EXPECT_EQ(err[0].rfind("flapsim: warning: [coupling] wing = \"free\": the prescribed twist", 0), 0u) << err[0];
+  EXPECT_NE(err[2].find("step 0 (t = 0 s): the free-wing iteration did not converge in 2 iterations (tolerance 1e-12); "
+                        "force increments "), std::string::npos) << err[2];
   const auto j = nlohmann::json::parse(read_all(out / "summary.json"));
   EXPECT_EQ(j["status"], "numerical_error");
   EXPECT_EQ(j["steps_completed"], 0);

@@ -34,11 +34,12 @@ class CommandTest : public ::testing::Test {
     std::filesystem::remove_all(dir_, ec);
   }
 
-  // `flapsim <args>` run in the scratch directory; stdout read through a pipe, stderr through a file.
-  Run flapsim(const std::string& args) const {
+  // `flapsim <args>` run in the scratch directory (or its subdirectory `in`); stdout read through a pipe,
+  // stderr through a file.
+  Run flapsim(const std::string& args, const std::filesystem::path& in = {}) const {
     const std::filesystem::path err_file = dir_.parent_path() / (dir_.filename().string() + ".stderr");
     const std::string command =
-        "cd '" + dir_.string() + "' && '" FLAPSIM_BINARY "' " + args + " 2>'" + err_file.string() + "'";
+        "cd '" + (dir_ / in).string() + "' && '" FLAPSIM_BINARY "' " + args + " 2>'" + err_file.string() + "'";
     Run run;
     FILE* pipe = popen(command.c_str(), "r");
     char buffer[256];
