@@ -1,19 +1,34 @@
-// `flapsim figure NAME -o DIR`: one figure, DIR/NAME.png.
+// `flapsim figure NAME [--case CASE | --run DIR] -o DIR`: one figure, DIR/NAME.png, of the paper's moth,
+// of a case, or of a finished run.
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/figure.hpp"
 #include "core/common/format.hpp"
 
 namespace flapsim::app {
 
+void add_figure_options(CLI::App* cmd, FiguresRequest& request) {
+  add_output_option(cmd, request.output_dir, "out/figures, or out/<case name> with --case or --run");
+  cmd->add_option("--case", request.case_file, "Draw it of this case (CASE.toml) instead of the paper's moth")
+      ->type_name("CASE");
+  cmd->add_option("--run", request.run_dir,
+                  "Draw it of this finished run (the DIR of flapsim run), without running anything; its case is "
+                  "the one named in DIR/summary.json unless --case names it")
+      ->type_name("DIR");
+  add_size_option(cmd, request.size, "Image");
+  add_gl_option(cmd, request.gl);
+  cmd->add_option("--lattice", request.lattice,
+                  "The mesh figure's aerodynamic lattice NCxNS, chordwise x spanwise panels (default: the case's, "
+                  "else 8x16)")
+      ->type_name("NCxNS");
+  add_quiet_flag(cmd, request.quiet);
+}
+
 void register_figure_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("figure", "Draw one figure into DIR/NAME.png");
   static FigureRequest request;
-  cmd->add_option("name", request.name, "Figure name: " + name_list(figure_names()))->required();
-  cmd->add_option("-o,--output", request.output_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--size", request.size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--gl", request.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();
-  cmd->add_option("--lattice", request.lattice, "Aerodynamic lattice NCxNS (chordwise x spanwise panels)")
-      ->capture_default_str();
+  cmd->add_option("name", request.name, "Figure name: " + name_list(figure_names()))->required()->type_name("NAME");
+  add_figure_options(cmd, request);
   cmd->callback([&action] { action = [] { return draw_figure(request); }; });
 }
 

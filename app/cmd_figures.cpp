@@ -1,17 +1,16 @@
-// `flapsim figures -o DIR`: every registered figure into DIR/NAME.png, a progress line each, then
-// DIR/contact_sheet.png (app/draw/figure_images.cpp).
+// `flapsim figures [--case CASE | --run DIR] -o DIR`: every registered figure into DIR/NAME.png, a progress
+// line each, then DIR/contact_sheet.png (app/draw/figure_images.cpp). Of a case or a run, the figures it
+// cannot make (roots of a heave) are skipped, each with a line saying why.
 #include "app/commands.hpp"
 #include "app/figure.hpp"
 
 namespace flapsim::app {
 
 void register_figures_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("figures", "Draw every figure (the paper's set) and a contact sheet into DIR");
+  auto* cmd = app.add_subcommand(
+      "figures", "Draw every figure (the paper's set, or those a case or a run can make) and a contact sheet into DIR");
   static FiguresRequest request;
-  cmd->add_option("-o,--output", request.output_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--size", request.size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--gl", request.gl, "OpenGL backend: osmesa, egl or auto (OSMesa, then EGL)")->capture_default_str();
-  cmd->add_option("--lattice", request.lattice, "Aerodynamic lattice of the mesh figure, NCxNS")->capture_default_str();
+  add_figure_options(cmd, request);
   cmd->callback([&action] { action = [] { return draw_figures(request); }; });
 }
 

@@ -23,6 +23,10 @@ struct Unavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct FiguresRequest;  // app/figure.hpp
+// The options `flapsim figure` and `flapsim figures` share (app/cmd_figure.cpp).
+void add_figure_options(CLI::App* cmd, FiguresRequest& request);
+
 void register_main_job(CLI::App& app, Action& action);  // `flapsim` with no subcommand
 void register_figure_command(CLI::App& app, Action& action);
 void register_figures_command(CLI::App& app, Action& action);  // app/cmd_figures.cpp

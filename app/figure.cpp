@@ -12,11 +12,12 @@ namespace flapsim::app {
 
 const std::vector<FigureEntry>& figure_registry() {
   static const std::vector<FigureEntry> entries = {
-      {"mesh", "Fig. 2: the structural model and the aerodynamic lattice", mesh_figure},
-      {"modes", "Fig. 3: the first four natural modes with their frequencies", modes_figure},
-      {"roots", "Fig. 4: the root angles over one wing beat", roots_figure},
-      {"wake", "Fig. 5: the wake after one wing beat, front underside view", wake_figure},
-      {"forces", "Figs. 6-8: force components, magnitude, direction; forced, free and no wake", forces_figure},
+      {"mesh", "Fig. 2: the structural model and the aerodynamic lattice", mesh_figure, mesh_unavailable},
+      {"modes", "Fig. 3: the first four natural modes with their frequencies", modes_figure, modes_unavailable},
+      {"roots", "Fig. 4: the root angles over one wing beat", roots_figure, roots_unavailable},
+      {"wake", "Fig. 5: the wake after one wing beat, front underside view", wake_figure, wake_unavailable},
+      {"forces", "Figs. 6-8: force components, magnitude, direction; forced, free and no wake", forces_figure,
+       forces_unavailable},
   };
   return entries;
 }
@@ -50,9 +51,17 @@ Dimensions parse_dimensions(const std::string& text, const std::string& option, 
   return {a, b};
 }
 
-FigureOptions parse_figure_options(const std::string& lattice, Dimensions size) {
-  const Dimensions panels = parse_dimensions(lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
-  return {panels.first, panels.second, size.first, size.second};
+FigureOptions parse_figure_options(const FiguresRequest& request, FigureSource source, Dimensions size) {
+  FigureOptions options;
+  if (source.spec) options.lattice = source.spec->lattice;
+  if (request.lattice) {
+    const Dimensions panels = parse_dimensions(*request.lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
+    options.lattice.n_chord = panels.first, options.lattice.n_span = panels.second;
+  }
+  options.source = std::move(source);
+  options.width_px = size.first, options.height_px = size.second;
+  options.quiet = request.quiet;
+  return options;
 }
 
 }  // namespace flapsim::app

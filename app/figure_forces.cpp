@@ -1,5 +1,6 @@
-// `forces` (Figs. 6-8): the shipped Manduca sexta cases forced, free and no wake, each run into a staging
-// directory that is never committed (so nothing is left behind), the last wing beat of its wing_beat.csv.
+// `forces` (Figs. 6-8): the last wing beat of a run's wing_beat.csv: of the shipped Manduca sexta cases
+// forced, free and no wake, or of a case, each run into a staging directory that is never committed (so
+// nothing is left behind); or of a finished run, read from its directory.
 #include <unistd.h>
 
 #include <atomic>
@@ -7,8 +8,10 @@
 #include <string>
 
 #include "app/figure_scenes.hpp"
+#include "app/progress.hpp"
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/io/csv_table.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/scene/forces_figure.hpp"
@@ -32,25 +35,46 @@ std::filesystem::path scratch_dir() {
          ("flapsim-forces-" + std::to_string(::getpid()) + "-" + std::to_string(serial++));
 }
 
-scene::ForceHistory last_beat_of(const ForcesCase& c) {
-  CaseRun run(load_case(asset_path(c.asset)));
-  if (!run.spec().motion.periodic())
-    throw InputError(run.spec().file.string() + ": the forces figure needs a periodic motion");
+scene::ForceHistory last_beat_of(CaseSpec spec, const std::string& legend, bool quiet) {
+  CaseRun run(std::move(spec));
   StagedOutput out(scratch_dir());
   CaseRunOptions options;
   options.snapshots = false;
+  Progress progress("forces: run " + run.spec().name, run.spec().time.steps, !quiet);
+  options.on_step = [&progress](int done) { progress.update(done); };
   const RunSummary summary = run.run(out, options);
+  progress.finish();
+  if (summary.status == "interrupted") throw Interrupted(summary.signal);
   if (summary.status != "ok") throw NumericalError(run.spec().file.string() + ": " + summary.error);
-  return scene::last_wing_beat(CsvTable::read(out.file("wing_beat.csv").string()), c.name, run.spec().motion.period());
+  return scene::last_wing_beat(CsvTable::read(out.file("wing_beat.csv").string()), legend, run.spec().motion.period());
 }
 
 }  // namespace
 
-scene::Scene forces_figure(const FigureOptions&) {
-  std::vector<scene::ForceHistory> runs;
-  for (const ForcesCase& c : kCases) runs.push_back(last_beat_of(c));
-  return scene::forces_figure_scene(
-      "Aerodynamic force over the last wing beat, Manduca sexta at 3.36 m/s (cf. Figs. 6-8)", runs);
+std::string forces_unavailable(const FigureSource& source) {
+  if (source.spec && source.spec->motion.kind != MotionKind::RootAngles)
+    return std::string("the case's motion is ") + name_of(kMotionKindNames, source.spec->motion.kind) +
+           ", not root angles: it has no wing_beat.csv";
+  if (!source.run_dir.empty() && !std::filesystem::exists(source.run_dir / "wing_beat.csv"))
+    return "the run has no wing_beat.csv";
+  return "";
+}
+
+scene::Scene forces_figure(const FigureOptions& options) {
+  const FigureSource& source = options.source;
+  if (!source.spec) {
+    std::vector<scene::ForceHistory> runs;
+    for (const ForcesCase& c : kCases) runs.push_back(last_beat_of(load_case(asset_path(c.asset)), c.name, options.quiet));
+    return scene::forces_figure_scene(
+        "Aerodynamic force over the last wing beat, Manduca sexta at 3.36 m/s (cf. Figs. 6-8)", runs);
+  }
+  const CaseSpec& spec = *source.spec;
+  const scene::ForceHistory beat =
+      source.run_dir.empty()
+          ? last_beat_of(spec, spec.name, options.quiet)
+          : scene::last_wing_beat(CsvTable::read((source.run_dir / "wing_beat.csv").string()), spec.name,
+                                  spec.motion.period());
+  return scene::forces_figure_scene("Aerodynamic force over the last wing beat: " + spec.name, {beat});
 }
 
 }  // namespace flapsim::app

@@ -1,4 +1,5 @@
-// `mesh` (Fig. 2): the shipped moth model and a lattice of the requested panels on its planform.
+// `mesh` (Fig. 2): the shipped moth model, or the model a case names, and a lattice of the requested
+// panels (the case's by default) on its planform.
 #include "app/figure_scenes.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/geometry/lattice.hpp"
@@ -8,9 +9,20 @@
 
 namespace flapsim::app {
 
+std::filesystem::path case_wing_model(const CaseSpec& spec) {
+  return spec.structure ? spec.structure->model_or_moth() : spec.wing.model;
+}
+
+std::string mesh_unavailable(const FigureSource& source) {
+  if (source.spec && case_wing_model(*source.spec).empty())
+    return "the case names no wing model (a [structure] section, or [wing] planform = \"moth\")";
+  return "";
+}
+
 scene::Scene mesh_figure(const FigureOptions& options) {
-  const WingModel model = load_wing_model(asset_path("moth/model.toml"));
-  const Lattice lattice = make_lattice(model.planform, {options.lattice_chordwise, options.lattice_spanwise});
+  const auto& spec = options.source.spec;
+  const WingModel model = load_wing_model(spec ? case_wing_model(*spec) : asset_path("moth/model.toml"));
+  const Lattice lattice = make_lattice(model.planform, options.lattice);
   return scene::mesh_figure_scene(model, lattice, mass_properties(model).mass);
 }
 

@@ -1,4 +1,5 @@
-// `modes` (Fig. 3): the first four natural modes of the shipped moth model, as `flapsim modes` finds them.
+// `modes` (Fig. 3): the first four natural modes of the shipped moth model, or of the structure a case
+// names ([structure], else its moth [wing] model), as `flapsim modes` finds them.
 #include "app/figure_scenes.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/case/modes_job.hpp"
@@ -6,10 +7,13 @@
 
 namespace flapsim::app {
 
-scene::Scene modes_figure(const FigureOptions&) {
-  ModesJob job;
-  job.modes = 4;
-  const StructureOptions options = modes_job_options(job);
+std::string modes_unavailable(const FigureSource& source) { return mesh_unavailable(source); }
+
+scene::Scene modes_figure(const FigureOptions& figure) {
+  const auto& spec = figure.source.spec;
+  StructureOptions options = spec ? spec->structure.value_or(StructureOptions{}) : modes_job_options(ModesJob{});
+  if (spec) options.model = case_wing_model(*spec);
+  options.modes = 4;
   const FeModel model = assemble_fe_model(load_wing_model(options.model), options);
   return scene::modes_figure_scene(model, modal_analysis(model, {.modes = options.modes}));
 }

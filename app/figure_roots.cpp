@@ -1,4 +1,5 @@
-// `roots` (Fig. 4): the shipped Manduca sexta kinematics, assets/kinematics/manduca_22hz.toml.
+// `roots` (Fig. 4): the shipped Manduca sexta kinematics, assets/kinematics/manduca_22hz.toml, or the root
+// angles of a case.
 #include "app/figure_scenes.hpp"
 #include "core/case/input/kinematics_file.hpp"
 #include "core/io/staged_output.hpp"
@@ -6,7 +7,16 @@
 
 namespace flapsim::app {
 
-scene::Scene roots_figure(const FigureOptions&) {
+std::string roots_unavailable(const FigureSource& source) {
+  if (source.spec && source.spec->motion.kind != MotionKind::RootAngles)
+    return std::string("the case's motion is ") + name_of(kMotionKindNames, source.spec->motion.kind) +
+           ", not root angles";
+  return "";
+}
+
+scene::Scene roots_figure(const FigureOptions& options) {
+  if (const auto& spec = options.source.spec)
+    return scene::roots_figure_scene(spec->name, spec->motion.angles, spec->motion.frequency_hz);
   const KinematicsFile kinematics = load_kinematics_toml(asset_path("kinematics/manduca_22hz.toml"));
   return scene::roots_figure_scene(kinematics.name, kinematics.angles, kinematics.frequency_hz);
 }
