@@ -26,8 +26,9 @@ scene::Bounds wing_reach(const CaseSpec& spec) {
 }
 
 scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, const scene::WingSceneScales& scales,
-                           double aspect, double right) {
+                           const Vec3& freestream, double aspect, double right) {
   scene::WingSceneOptions o;
+  o.freestream = freestream;
   o.field = state.draw.field;
   o.wake_lines = state.draw.wake;
   o.wireframe = state.draw.panel_edges;

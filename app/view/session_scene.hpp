@@ -19,10 +19,10 @@ inline constexpr double kPanelWidthFraction = 0.34;
 // undeformed shape: twist and deflection left out).
 scene::Bounds wing_reach(const CaseSpec& spec);
 
-// `scales` are the run's colour ranges with the framing replaced by wing_reach(); `aspect` is the image's
-// width / height; `right` the viewport's right edge (fraction of width: less than 1 leaves room for a
-// caption's panel).
+// `scales` are the run's colour ranges with the framing replaced by wing_reach(); `freestream` V_inf of
+// the case in use, {i}, m/s (the arrow and its "U = ..." label); `aspect` is the image's width / height;
+// `right` the viewport's right edge (fraction of width: less than 1 leaves room for a caption's panel).
 scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, const scene::WingSceneScales& scales,
-                           double aspect, double right = 1.0);
+                           const Vec3& freestream, double aspect, double right = 1.0);
 
 }  // namespace flapsim::view

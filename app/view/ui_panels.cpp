@@ -6,9 +6,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iterator>
 #include <utility>
 
+#include "app/commands.hpp"
 #include "app/view/session_scene.hpp"
 
 namespace flapsim::view {
@@ -17,6 +19,13 @@ namespace {
 constexpr float kDeltaTime = 1.0f / 60.0f;
 constexpr double kOrbitDegPerPixel = 0.4;  // at UI scale 1
 constexpr double kZoomPerWheelStep = 1.1;
+constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";  // fonts-dejavu-core
+constexpr float kDefaultFontPx = 13;  // ImGui's default style is sized for it
+
+// Every label a widget shows to its right: the widest sets the width of the widgets (panel_item_width).
+constexpr const char* kSideLabels[] = {"frequency (Hz)", "flap amp. (deg)", "pitch amp. (deg)", "twist amp. (deg)",
+                                       "speed (m/s)", "stiffness factor", "wake model", "time (s)", "beats / s",
+                                       "field", "mode", "mode scale", "azimuth (deg)", "elevation (deg)", "zoom"};
 
 // DOM KeyboardEvent.key names of the keys ImGui's widgets use; io.KeysDown is indexed by ImGuiKey.
 int imgui_key(const std::string& name) {
@@ -33,33 +42,44 @@ int imgui_key(const std::string& name) {
   return -1;
 }
 
-// Records the last item's rectangle under its label.
-void note(Layout& layout, const char* label) {
+WidgetRect item_rect() {
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  layout[label] = {lo.x, lo.y, hi.x, hi.y};
+  return {lo.x, lo.y, hi.x, hi.y};
 }
 
-bool slider(Layout& layout, const char* label, double* value, double lo, double hi, const char* format, bool enabled = true,
-            ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp) {
+// Records the last item's rectangle under its label.
+void note(Placement& placed, const char* label) {
+  placed.widgets[label] = placed.extents[label] = item_rect();
+}
+
+bool slider(Placement& placed, const char* label, double* value, double lo, double hi, const char* format,
+            bool enabled = true, ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp) {
   if (!enabled) ImGui::BeginDisabled();
   const float frame_width = ImGui::CalcItemWidth();
   const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, value, &lo, &hi, format, flags);
-  const ImVec2 at = ImGui::GetItemRectMin(), end = ImGui::GetItemRectMax();
-  layout[label] = {at.x, at.y, at.x + frame_width, end.y};  // the slider's frame, not its label
+  const WidgetRect r = item_rect();
+  placed.widgets[label] = {r.x0, r.y0, r.x0 + frame_width, r.y1};  // the slider's frame, not its label
+  placed.extents[label] = r;
   if (!enabled) ImGui::EndDisabled();
   return changed;
 }
 
-bool button(Layout& layout, const char* label) {
+bool button(Placement& placed, const char* label) {
   const bool pressed = ImGui::Button(label);
-  note(layout, label);
+  note(placed, label);
   return pressed;
 }
 
-bool checkbox(Layout& layout, const char* label, bool* value) {
+bool checkbox(Placement& placed, const char* label, bool* value) {
   const bool changed = ImGui::Checkbox(label, value);
-  note(layout, label);
+  note(placed, label);
   return changed;
+}
+
+// Text wrapped at the panel's edge, its extent recorded under `name`.
+void wrapped_text(Placement& placed, const char* name, const std::string& text) {
+  ImGui::TextWrapped("%s", text.c_str());
+  placed.extents[name] = item_rect();
 }
 
 // Slider range around the case's own value: [lo_factor, hi_factor] times it (at least [0, 1] when 0).
@@ -67,7 +87,7 @@ std::pair<double, double> around(double base, double lo_factor, double hi_factor
   return base > 0 ? std::pair{lo_factor * base, hi_factor * base} : std::pair{0.0, 1.0};
 }
 
-void case_section(Layout& layout, CaseParameters& p, const SessionStatus& s) {
+void case_section(Placement& layout, CaseParameters& p, const SessionStatus& s) {
   const CaseParameters& b = s.base;
   const ParameterAvailability& a = s.available;
   auto [f_lo, f_hi] = around(b.frequency_hz, 0.25, 2.0);
@@ -103,27 +123,39 @@ void case_section(Layout& layout, CaseParameters& p, const SessionStatus& s) {
   if (!a.structure) ImGui::EndDisabled();
 }
 
-void run_section(Layout& layout, const SessionStatus& s, UiRequests& requests) {
+// The run's progress bar, the re-run button right of it.
+void run_section(Placement& layout, const SessionStatus& s, UiRequests& requests) {
   const RunProgress& r = s.run;
   char text[96];
   std::snprintf(text, sizeof text, "run %d: %s %d/%d", r.generation, state_name(r.state), r.steps_done, r.steps);
   const float fraction = r.steps > 0 ? static_cast<float>(r.steps_done) / r.steps : 0.0f;
-  ImGui::ProgressBar(fraction, ImVec2(-1, 0), text);
-  if (r.state == RunProgress::State::Failed) ImGui::TextWrapped("%s", r.message.c_str());
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float rerun_width = ImGui::CalcTextSize("re-run").x + 2 * style.FramePadding.x;
+  ImGui::ProgressBar(fraction, ImVec2(-(rerun_width + style.ItemSpacing.x), 0), text);
+  layout.extents["run progress"] = item_rect();
+  ImGui::SameLine();
   if (button(layout, "re-run")) requests.rerun = true;
+  if (r.state == RunProgress::State::Failed) wrapped_text(layout, "run message", r.message);
 }
 
-void time_section(Layout& layout, Playback& p, const SessionStatus& s) {
+// Play or pause and back to 0 on the time slider's row.
+void time_section(Placement& layout, Playback& p, const SessionStatus& s) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float buttons = ImGui::CalcTextSize("pause").x + ImGui::CalcTextSize("|<").x + 4 * style.FramePadding.x +
+                        2 * style.ItemSpacing.x;
   if (button(layout, p.playing ? "pause" : "play")) p.playing = !p.playing;
   ImGui::SameLine();
   if (button(layout, "|<")) p.time = 0;
+  ImGui::SameLine();
+  ImGui::PushItemWidth(ImGui::CalcItemWidth() - buttons);
   slider(layout, "time (s)", &p.time, 0.0, std::max(s.end_time, 1e-9), "%.4f");
+  ImGui::PopItemWidth();
   slider(layout, "beats / s", &p.beats_per_second, 0.05, 4.0, "%.2f", true,
          ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
-  if (!s.readout.empty()) ImGui::TextUnformatted(s.readout.c_str());
+  if (!s.readout.empty()) wrapped_text(layout, "readout", s.readout);
 }
 
-void draw_section(Layout& layout, DrawOptions& d, const SessionStatus& s) {
+void draw_section(Placement& layout, DrawOptions& d, const SessionStatus& s) {
   // Labels for the eye, in the order of WingField; the settings use kWingFieldNames.
   static const char* field_labels[] = {"delta Cp", "circulation", "deflection", "none"};
   static_assert(std::size(field_labels) == kWingFieldNames.size());
@@ -134,7 +166,8 @@ void draw_section(Layout& layout, DrawOptions& d, const SessionStatus& s) {
   checkbox(layout, "show wake", &d.wake);
   ImGui::SameLine();
   checkbox(layout, "panel edges", &d.panel_edges);
-  checkbox(layout, "veins and nodes", &d.veins);
+  ImGui::SameLine();
+  checkbox(layout, "veins", &d.veins);
   if (s.modes.empty()) ImGui::BeginDisabled();
   checkbox(layout, "mode shapes", &d.modes);
   if (!s.modes.empty()) {
@@ -144,13 +177,14 @@ void draw_section(Layout& layout, DrawOptions& d, const SessionStatus& s) {
         if (ImGui::Selectable(s.modes[k].c_str(), k == d.mode)) d.mode = k;
       ImGui::EndCombo();
     }
+    note(layout, "mode");
     slider(layout, "mode scale", &d.mode_scale, 0.01, 0.5, "%.2f");
   }
   if (s.modes.empty()) ImGui::EndDisabled();
 }
 
 // The orbit in degrees and as zoom = 1 / distance, as the panel shows it; written back only when moved.
-void camera_section(Layout& layout, CameraOrbit& o) {
+void camera_section(Placement& layout, CameraOrbit& o) {
   double azimuth_deg = o.azimuth * kDegPerRad, elevation_deg = o.elevation * kDegPerRad, zoom = 1 / o.distance;
   if (slider(layout, "azimuth (deg)", &azimuth_deg, 0.0, 360.0, "%.0f")) o.azimuth = azimuth_deg * kRadPerDeg;
   if (slider(layout, "elevation (deg)", &elevation_deg, kMinElevationDeg, kMaxElevationDeg, "%.0f"))
@@ -159,7 +193,7 @@ void camera_section(Layout& layout, CameraOrbit& o) {
     o.distance = 1 / zoom;
 }
 
-void save_section(Layout& layout, const SessionStatus& s, UiRequests& requests) {
+void save_section(Placement& layout, const SessionStatus& s, UiRequests& requests) {
   if (button(layout, "frame")) requests.save_frame = true;
   ImGui::SameLine();
   if (button(layout, "PNG sequence")) requests.save_sequence = true;
@@ -167,7 +201,15 @@ void save_section(Layout& layout, const SessionStatus& s, UiRequests& requests) 
   if (!s.video) ImGui::BeginDisabled();
   if (button(layout, "MP4")) requests.save_video = true;
   if (!s.video) ImGui::EndDisabled();
-  if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+  if (!s.message.empty()) wrapped_text(layout, "message", s.message);
+}
+
+// The widgets' width: what the panel leaves beside the widest label.
+float item_width(float panel_width) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float label = 0;
+  for (const char* text : kSideLabels) label = std::max(label, ImGui::CalcTextSize(text).x);
+  return panel_width - 2 * style.WindowPadding.x - style.ItemInnerSpacing.x - label - 1;
 }
 
 }  // namespace
@@ -182,9 +224,14 @@ UiPanels::UiPanels(int width, int height, int ui_scale) : width_(width), height_
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DeltaTime = kDeltaTime;
   for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeyMap[k] = k;
-  ImFontConfig font;
-  font.SizePixels = 13.0f * ui_scale;
-  io.Fonts->AddFontDefault(&font);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(kFontFile, ec)) {
+    ImGui::DestroyContext(context_);
+    ImGui::SetCurrentContext(previous);
+    throw app::Unavailable(std::string("the session's font ") + kFontFile + " is missing: install fonts-dejavu-core");
+  }
+  const float font_px = panel_font_px(height);
+  io.Fonts->AddFontFromFileTTF(kFontFile, font_px);
   unsigned char* pixels = nullptr;
   int w = 0, h = 0;
   io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // builds the atlas; the painter uploads it
@@ -192,24 +239,30 @@ UiPanels::UiPanels(int width, int height, int ui_scale) : width_(width), height_
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 0;
   style.FrameRounding = 2;
+  style.FramePadding.y = 2;  // rows a little tighter than ImGui's default, so every widget fits the height
+  style.ItemSpacing.y = 3;
   style.Colors[ImGuiCol_WindowBg].w = 0.94f;
-  style.ScaleAllSizes(static_cast<float>(ui_scale));
+  style.ScaleAllSizes(font_px / kDefaultFontPx);
   ImGui::SetCurrentContext(previous);
 }
+
+float panel_font_px(int height) { return std::max(kMinPanelFontPx, static_cast<float>(height) * kPanelFontPerHeight); }
 
 UiPanels::~UiPanels() { ImGui::DestroyContext(context_); }
 
 void UiPanels::frame(UiState& state, const SessionStatus& status, UiRequests& requests) {
   ImGui::NewFrame();
-  layout_.clear();
+  layout_ = {};
   const float panel_width = static_cast<float>(kPanelWidthFraction * width_);
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(panel_width, static_cast<float>(height_)), ImGuiCond_Always);
   ImGui::Begin("##session", nullptr,
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
-  ImGui::PushItemWidth(0.45f * panel_width);
-  ImGui::TextWrapped("%s", status.case_name.c_str());
+  const ImVec2 content_min = ImGui::GetWindowContentRegionMin(), content_max = ImGui::GetWindowContentRegionMax();
+  layout_.content = {content_min.x, content_min.y, content_max.x, content_max.y};  // the window is at (0, 0)
+  ImGui::PushItemWidth(item_width(panel_width));
+  wrapped_text(layout_, "case name", status.case_name);
   ImGui::Separator();
   case_section(layout_, state.parameters, status);
   run_section(layout_, status, requests);

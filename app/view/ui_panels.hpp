@@ -2,8 +2,9 @@
 // wake model combo, forced/free wing), the run's progress and a re-run button, play/pause and a time slider,
 // what is drawn, the camera, and the save buttons. Input events from the browser feed ImGui's IO; a drag
 // or wheel outside the panels orbits or zooms the camera. Deterministic like the overlay: a fixed time
-// step, ProggyClean at 13 * ui_scale px, no imgui.ini. UiPanels needs no GL (tests drive it without
-// pixels); render::ImGuiPainter draws its frame into the bound framebuffer.
+// step, DejaVu Sans at panel_font_px(height), no imgui.ini. UiPanels needs no GL (tests drive it without
+// pixels); render::ImGuiPainter draws its frame into the bound framebuffer. The panel is the left
+// kPanelWidthFraction of the frame; at 16:9 every widget and label fits inside it (tests/view).
 #pragma once
 
 #include <map>
@@ -44,6 +45,19 @@ struct WidgetRect {
 };
 using Layout = std::map<std::string, WidgetRect>;  // by the widget's label
 
+// Where the last frame put things: each widget (a slider's frame, without its label: where to aim), and
+// everything drawn (widgets with their labels, the texts: "case name", "readout", "message", ...).
+struct Placement {
+  Layout widgets;
+  Layout extents;
+  WidgetRect content;  // where the panel shows things: inside its padding
+};
+
+// The panel's text size: 1/40 of the frame's height (13.5 px at 960x540, 18 px at 1280x720), at least
+// 10 px; the widths of the widgets follow from the widest label in it.
+inline constexpr float kPanelFontPerHeight = 1.0f / 40, kMinPanelFontPx = 10;
+float panel_font_px(int height);
+
 struct PanelResult {
   UiState state;
   UiRequests requests;
@@ -51,6 +65,7 @@ struct PanelResult {
 
 class UiPanels {
  public:
+  // Throws app::Unavailable when the font file is missing.
   UiPanels(int width, int height, int ui_scale);
   ~UiPanels();
   UiPanels(const UiPanels&) = delete;
@@ -63,7 +78,9 @@ class UiPanels {
 
   ImGuiContext* context() const { return context_; }
   int frames_built() const { return frames_; }
-  const Layout& layout() const { return layout_; }
+  const Layout& layout() const { return layout_.widgets; }
+  const Layout& extents() const { return layout_.extents; }
+  const WidgetRect& content() const { return layout_.content; }
 
  private:
   void frame(UiState& state, const SessionStatus& status, UiRequests& requests);
@@ -72,7 +89,7 @@ class UiPanels {
   ImGuiContext* context_ = nullptr;
   int width_, height_, ui_scale_;
   int frames_ = 0;
-  Layout layout_;
+  Placement layout_;
   bool orbiting_ = false;       // a camera drag is in progress
   bool position_seen_ = false;  // a frame was built since the pointer last moved
   double last_x_ = 0, last_y_ = 0;

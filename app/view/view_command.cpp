@@ -11,6 +11,8 @@
 
 #include "app/commands.hpp"
 #include "app/figure.hpp"
+#include "app/output_dir.hpp"
+#include "app/progress.hpp"
 #include "app/view/view_script.hpp"
 #include "app/view/view_server.hpp"
 #include "app/view/view_session.hpp"
@@ -31,14 +33,14 @@ constexpr auto kFrameInterval = std::chrono::milliseconds(33);  // at most ~30 f
 
 std::string video_name(const std::filesystem::path& script) { return script.stem().string() + ".mp4"; }
 
-ViewOptions view_options(const ViewRequest& r) {
-  const app::Dimensions size = app::parse_dimensions(r.size, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
-  render::check_image_size(size.first, size.second, "--size");
+// The options checked; the output directory is `output_dir` (-o, or the default of what is shown).
+ViewOptions view_options(const ViewRequest& r, std::filesystem::path output_dir) {
+  const app::Dimensions size = app::parse_image_size(r.size);
   ViewOptions o;
   o.width = size.first;
   o.height = size.second;
   o.backend = render::parse_gl_backend(r.gl, "--gl");
-  o.output_dir = r.output_dir;
+  o.output_dir = std::move(output_dir);
   return o;
 }
 
@@ -61,6 +63,7 @@ nlohmann::json status_json(const ViewSession& session) {
           {"settings", settings_of(session.state())},
           {"recording", session.recording()},
           {"layout", layout_json(session.layout())},
+          {"labels", session.scene_labels()},
           {"message", session.message()}};
 }
 
@@ -104,8 +107,9 @@ CaseSpec load_view_case(const ViewRequest& r, const std::optional<std::filesyste
 // Serves until SIGINT or SIGTERM, or until `driver` (given the port and token, on its own thread) returns.
 // A signal is how a session ends: the loop sees the StopRequest and stops the server (exit 0).
 int serve(const ViewRequest& r, std::function<void(int port, const std::string& token)> driver = {}) {
-  const ViewOptions options = view_options(r);
   CaseSpec spec = load_view_case(r, std::nullopt);
+  ViewOptions options = view_options(r, app::output_dir(r.output_dir, spec.name, spec.file.string()));
+  options.play_when_run_finishes = !driver;  // a user's session; the latency benchmark times an idle one
   const StopRequest stop;
   EventQueue events(kEventQueueCapacity);
   FrameExchange frames;
@@ -172,14 +176,15 @@ std::vector<std::unique_ptr<render::FrameSink>> demo_sinks(const StagedOutput& o
 // Ctrl-C stops between frames (Interrupted): the staged frames and a partial video are removed.
 int replay(const ViewRequest& r) {
   const DemoScript script = load_demo_script(r.script);
-  const ViewOptions options = view_options(r);
+  const std::filesystem::path dir = app::output_dir(r.output_dir, r.script.stem().string(), r.script.string());
+  const ViewOptions options = view_options(r, dir);
   if (r.video) {
     if (script.fps != std::round(script.fps) || script.fps > 240)
       throw InputError(r.script.string(), 0, "fps: a video needs a whole number of frames per second in 1 .. 240");
     if (options.width % 2 != 0 || options.height % 2 != 0)
       throw InputError("--size: a video needs an even width and height (4:2:0 chroma), got " + r.size);
   }
-  StagedOutput out(r.output_dir);
+  StagedOutput out(dir, app::print_note);
   const StopRequest stop;
   {
     ViewSession session(load_view_case(r, script.case_file), options);
@@ -187,6 +192,7 @@ int replay(const ViewRequest& r) {
     auto sinks = demo_sinks(out, r, script, options);
     std::size_t next = 0;
     const int n = script.frame_count();
+    app::Progress progress("frames", n, !r.quiet);
     for (int k = 0; k < n; ++k) {
       stop.throw_if_requested();
       const double t = k / script.fps;
@@ -198,15 +204,14 @@ int replay(const ViewRequest& r) {
       session.settle();
       const render::Image frame = session.frame({}, k == 0 ? 0.0 : 1.0 / script.fps);
       for (auto& sink : sinks) sink->add(frame, t);
-      std::printf("\rframe %d/%d", k + 1, n);
-      std::fflush(stdout);
+      progress.update(k + 1);
     }
-    std::printf("\n");
+    progress.finish();
     for (auto& sink : sinks) sink->finish();
   }
   out.commit();
-  std::printf("%s\n", (r.output_dir / "frames").string().c_str());
-  if (r.video) std::printf("%s\n", (r.output_dir / video_name(r.script)).string().c_str());
+  std::printf("%s\n", (dir / "frames").string().c_str());
+  if (r.video) std::printf("%s\n", (dir / video_name(r.script)).string().c_str());
   return app::kExitOk;
 }
 

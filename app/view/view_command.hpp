@@ -14,10 +14,11 @@ struct ViewRequest {
   std::string host = "127.0.0.1";
   std::string size = "1280x720";
   std::string gl = "auto";
-  std::filesystem::path output_dir = "flapsim-view";
+  std::filesystem::path output_dir;  // default: out/<case name>; with a script out/<script name>
   std::filesystem::path script;
   bool video = false;     // with --script: also OUTPUT/<script name>.mp4
   int bench_latency = 0;  // events to time; 0: serve
+  bool quiet = false;     // with --script: no progress
 };
 
 // Serves until SIGINT or SIGTERM (exit 0), or replays the script (Interrupted by Ctrl-C: nothing written),

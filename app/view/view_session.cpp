@@ -216,7 +216,8 @@ scene::Scene ViewSession::drawn_scene(double right) {
     empty.background = {0.97f, 0.97f, 0.98f, 1};
     return empty;
   }
-  return session_scene(*snap, state_, run_scales(*snap), aspect(), right);
+  const Vec3 freestream = Freestream{spec_.flow.speed, spec_.flow.alpha, spec_.flow.beta}.velocity();
+  return session_scene(*snap, state_, run_scales(*snap), freestream, aspect(), right);
 }
 
 render::Image ViewSession::frame(const std::vector<InputEvent>& events, double wall_seconds) {
@@ -225,6 +226,10 @@ render::Image ViewSession::frame(const std::vector<InputEvent>& events, double w
   mode_phase_ = std::fmod(mode_phase_ + wall_seconds, 1.0);
   const double end = runs_.end_time();
   const bool run_done = !runs_.progress().busy();
+  if (options_.play_when_run_finishes && !played_ && runs_.progress().state == RunProgress::State::Finished) {
+    played_ = true;
+    state_.playback.playing = true;
+  }
   bool record = false;  // this frame is the sequence's next
   if (recording_) {
     // Frame k of the sequence at t = k / fps of playback.
@@ -243,6 +248,8 @@ render::Image ViewSession::frame(const std::vector<InputEvent>& events, double w
   // The panels of this frame show the state after the edits.
   panels_.update(state_, status(), {});
   const scene::Scene scene = current_scene();
+  scene_labels_.clear();
+  for (const scene::Label& label : scene.labels) scene_labels_.push_back(label.text);
   last_ = renderer_.render(scene, [this] { painter_.draw(); });
   if (record) {
     recording_->add(last_, state_.playback.time);

@@ -28,8 +28,9 @@ namespace flapsim::view {
 struct ViewOptions {
   int width = 1280, height = 720;
   render::GlBackend backend = render::GlBackend::Auto;
-  std::filesystem::path output_dir = "flapsim-view";  // saved frames and sequences
-  double recording_fps = 25;                          // frames per wall-clock second of a saved sequence
+  std::filesystem::path output_dir = "out/session";  // saved frames and sequences
+  double recording_fps = 25;                         // frames per wall-clock second of a saved sequence
+  bool play_when_run_finishes = false;               // start playing once the first run has finished
 };
 
 class ViewSession {
@@ -67,6 +68,8 @@ class ViewSession {
   const Layout& layout() const { return panels_.layout(); }  // the panels' widgets in the last frame
   std::string gl_description() const { return renderer_.context().description(); }
   const std::string& message() const { return message_; }
+  // The texts of the labels in the last frame's 3-D scene ("U = 3.36 m/s", the axes' names, ...).
+  const std::vector<std::string>& scene_labels() const { return scene_labels_; }
 
  private:
   // Both false (and message_ says why) when the case refuses the parameters; they stay as they were.
@@ -108,6 +111,8 @@ class ViewSession {
   int saved_frames_ = 0, saved_sequences_ = 0;
   std::string message_;
   std::string caption_;
+  std::vector<std::string> scene_labels_;
+  bool played_ = false;  // play_when_run_finishes has been acted on
 };
 
 }  // namespace flapsim::view

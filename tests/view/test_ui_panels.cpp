@@ -3,6 +3,7 @@
 // orbits or zooms the camera, and the keyboard types a value into a slider.
 #include <gtest/gtest.h>
 
+#include "app/view/session_scene.hpp"
 #include "app/view/ui_panels.hpp"
 #include "tests/view/pointer_events.hpp"
 
@@ -117,6 +118,43 @@ TEST_F(UiPanelsTest, PointerMovesAloneBuildOneFrame) {
   const int before = panels_.frames_built();
   update({move(10, 10), move(20, 20), move(30, 30)});
   EXPECT_EQ(panels_.frames_built() - before, 1);  // moves only: the drawn frame
+}
+
+// The panel at the session's sizes with every section showing (four modes, a failed run's message, a
+// save's message, the force readout): each widget with its label, and each text, lies inside the panel's
+// content region, so no label is cut at its right edge and nothing is below the frame (issue 14).
+TEST(UiPanelsLayout, EverythingFitsThePanelAt1280x720And960x540) {
+  SessionStatus status;
+  status.case_name = "manduca_forced";
+  status.base = {22.2, 57.5, 17.8, 20.0, 3.36, 300.0, WakeModel::free, WingCondition::Forced};
+  status.available = {true, true, true, true, true};
+  status.run = {RunProgress::State::Failed, 3, 40, 145,
+                "step 40 (t = 0.0453 s): the free-wing iteration did not converge in 30 iterations"};
+  status.end_time = 0.0453;
+  status.modes = {"1st bending, 19.3 Hz", "1st torsion, 35.4 Hz", "2nd bending, 80.6 Hz", "2nd torsion, 112.5 Hz"};
+  status.video = true;
+  status.message = "saved out/manduca_forced/sequence-0000/frames";
+  status.readout = "step 40  F_vert -12.34 mN  F_horiz 5.67 mN";
+  UiState state;
+  state.parameters = status.base;
+  for (const auto& [width, height] : {std::pair{1280, 720}, std::pair{960, 540}}) {
+    SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
+    UiPanels panels(width, height, 1);
+    panels.update(state, status, {});
+    const WidgetRect c = panels.content();
+    EXPECT_LE(c.x1, kPanelWidthFraction * width);
+    EXPECT_LE(c.y1, height);
+    // Every widget the session's tests and scripts aim at is there, with its label.
+    for (const char* label : {"frequency (Hz)", "stiffness factor", "wake model", "free wing", "re-run", "play", "|<",
+                              "time (s)", "beats / s", "field", "veins", "mode shapes", "mode", "mode scale", "zoom",
+                              "MP4", "message", "run message", "readout"})
+      EXPECT_EQ(panels.extents().count(label), 1u) << label;
+    for (const auto& [label, r] : panels.extents()) {
+      EXPECT_GE(r.x0, c.x0 - 0.5f) << label;
+      EXPECT_LE(r.x1, c.x1 + 0.5f) << label << " is cut at the panel's right edge";
+      EXPECT_LE(r.y1, c.y1 + 0.5f) << label << " is below the frame";
+    }
+  }
 }
 
 }  // namespace

@@ -3,8 +3,11 @@
 // and the scene the state drives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "app/view/input_event.hpp"
 #include "app/view/run_controller.hpp"
@@ -262,23 +265,37 @@ scene::WingSceneScales scales_of(const AeroSnapshot& snap) {
   return scaler.scales();
 }
 
+const Vec3 kFlow{3, 0, 0};  // V_inf, m/s
+
 TEST(SessionScene, DrawsTheWingAndWakeAsTheStateSays) {
   const AeroSnapshot snap = flat_snapshot();
   view::UiState state;
-  const scene::Scene all = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene all = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   EXPECT_EQ(all.colour_bar->title, scene::field_title(WingField::DeltaCp));
   EXPECT_EQ(*all.time, 0.25);
   EXPECT_EQ(all.camera.viewport.left, view::kPanelWidthFraction);  // right of the panels
 
   view::apply_settings(state, {{"wake_visible", false}}, "test");
-  const scene::Scene no_wake = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene no_wake = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   // The wake's lines: (wake_rows + 1) n_span spanwise + wake_rows (n_span + 1) streamwise (wing_scene.hpp).
   EXPECT_EQ(all.segments.size() - no_wake.segments.size(), 3u * 3 + 2u * 4);
   view::apply_settings(state, {{"panel_edges", false}, {"field", "circulation"}}, "test");
-  const scene::Scene bare = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene bare = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   EXPECT_EQ(no_wake.segments.size() - bare.segments.size(), 2u * 4 + 3u * 3);  // n_c (n_s + 1) + n_s (n_c + 1)
   EXPECT_EQ(bare.colour_bar->title, scene::field_title(WingField::Circulation));
   EXPECT_EQ(bare.triangle_count(), all.triangle_count());
+}
+
+// The flow arrow is labelled with the case's speed, the one the session passes in.
+TEST(SessionScene, TheFlowArrowSaysTheCasesSpeed) {
+  const AeroSnapshot snap = flat_snapshot();
+  for (const double speed : {4.0, 0.75}) {
+    const scene::Scene s = view::session_scene(snap, view::UiState{}, scales_of(snap), Vec3(speed, 0, 0), 16.0 / 9);
+    std::vector<std::string> texts;
+    for (const scene::Label& label : s.labels) texts.push_back(label.text);
+    const std::string expected = speed == 4.0 ? "U = 4 m/s" : "U = 0.75 m/s";
+    EXPECT_EQ(std::count(texts.begin(), texts.end(), expected), 1) << ::testing::PrintToString(texts);
+  }
 }
 
 TEST(SessionScene, VeinsToggleTheStructure) {
@@ -288,10 +305,10 @@ TEST(SessionScene, VeinsToggleTheStructure) {
   structure->veins = {{0, 1}};
   snap.wings[0].structure = structure;
   view::UiState state;
-  const scene::Scene shown = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene shown = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   view::apply_settings(state, {{"veins", false}}, "test");
   EXPECT_FALSE(state.draw.veins);
-  const scene::Scene hidden = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene hidden = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   EXPECT_EQ(shown.segments.size() - hidden.segments.size(), 1u);  // the vein
   EXPECT_EQ(shown.points.size(), 2u);                              // the nodes
   EXPECT_TRUE(hidden.points.empty());
@@ -312,15 +329,15 @@ TEST(SessionScene, TheCameraFramesTheWingsOverABeat) {
 TEST(SessionScene, TheOrbitMovesTheCamera) {
   const AeroSnapshot snap = flat_snapshot();
   view::UiState state;
-  const scene::Scene before = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene before = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   view::apply_settings(state, {{"azimuth_deg", 0.0}, {"elevation_deg", 0.0}}, "test");
-  const scene::Scene front = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene front = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   // Azimuth 0, elevation 0: in front of the moth, on -x from the target.
   const Vec3 to_eye = (front.camera.eye - front.camera.target).normalized();
   EXPECT_NEAR((to_eye - Vec3(-1, 0, 0)).norm(), 0, 1e-12);
   EXPECT_GT((before.camera.eye - front.camera.eye).norm(), 1e-3);
   view::apply_settings(state, {{"zoom", 2.0}}, "test");
-  const scene::Scene near = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
+  const scene::Scene near = view::session_scene(snap, state, scales_of(snap), kFlow, 16.0 / 9);
   EXPECT_NEAR((near.camera.eye - near.camera.target).norm(), 0.5 * (front.camera.eye - front.camera.target).norm(), 1e-12);
 }
 
