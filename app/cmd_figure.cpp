@@ -1,5 +1,5 @@
-// `flapsim figure NAME [--case CASE | --run DIR] -o DIR`: one figure, DIR/NAME.png, of the paper's moth,
-// of a case, or of a finished run.
+// `flapsim figure NAME [--case CASE | --run DIR] -o DIR`: one figure, DIR/NAME.png (or .svg, .pdf for a
+// plot with --format), of the paper's moth, of a case, or of a finished run.
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/figure.hpp"
@@ -25,10 +25,14 @@ void add_figure_options(CLI::App* cmd, FiguresRequest& request) {
 }
 
 void register_figure_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("figure", "Draw one figure into DIR/NAME.png");
+  auto* cmd = app.add_subcommand("figure", "Draw one figure into DIR/NAME.png (a plot also as .svg or .pdf)");
   static FigureRequest request;
   cmd->add_option("name", request.name, "Figure name: " + name_list(figure_names()))->required()->type_name("NAME");
   add_figure_options(cmd, request);
+  cmd->get_option("--size")->description("Image size WIDTHxHEIGHT in pixels (points for svg and pdf)");
+  cmd->add_option("--format", request.format, "png, or svg or pdf for a plot (roots, forces)")
+      ->capture_default_str()
+      ->type_name("FORMAT");
   cmd->callback([&action] { action = [] { return draw_figure(request); }; });
 }
 

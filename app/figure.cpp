@@ -12,12 +12,26 @@ namespace flapsim::app {
 
 const std::vector<FigureEntry>& figure_registry() {
   static const std::vector<FigureEntry> entries = {
-      {"mesh", "Fig. 2: the structural model and the aerodynamic lattice", mesh_figure, mesh_unavailable},
-      {"modes", "Fig. 3: the first four natural modes with their frequencies", modes_figure, modes_unavailable},
-      {"roots", "Fig. 4: the root angles over one wing beat", roots_figure, roots_unavailable},
-      {"wake", "Fig. 5: the wake after one wing beat, front underside view", wake_figure, wake_unavailable},
-      {"forces", "Figs. 6-8: force components, magnitude, direction; forced, free and no wake", forces_figure,
-       forces_unavailable},
+      {.name = "mesh",
+       .what = "Fig. 2: the structural model and the aerodynamic lattice",
+       .scene = mesh_figure,
+       .unavailable = mesh_unavailable},
+      {.name = "modes",
+       .what = "Fig. 3: the first four natural modes with their frequencies",
+       .scene = modes_figure,
+       .unavailable = modes_unavailable},
+      {.name = "roots",
+       .what = "Fig. 4: the root angles over one wing beat",
+       .plot = roots_figure,
+       .unavailable = roots_unavailable},
+      {.name = "wake",
+       .what = "Fig. 5: the wake after one wing beat, front underside view",
+       .scene = wake_figure,
+       .unavailable = wake_unavailable},
+      {.name = "forces",
+       .what = "Figs. 6-8: force components, magnitude, direction; forced, free and no wake",
+       .plot = forces_figure,
+       .unavailable = forces_unavailable},
   };
   return entries;
 }

@@ -1,7 +1,9 @@
 // The figure registry and drawing figures into DIR/NAME.png: shared by `flapsim figure`, `flapsim figures`
-// and the main job. Each figure is a scene builder (app/figure_scenes.hpp) registered by one line in
-// app/figure.cpp; the drawing is app/draw/figure_images.cpp. A figure is drawn of the paper's moth, of a
-// case (--case) or of a finished run (--run, without running anything: app/figure_source.cpp).
+// and the main job. Each figure is a builder (app/figure_scenes.hpp) registered by one line in
+// app/figure.cpp: of a 3-D scene, drawn by the OpenGL renderer, or of a 2-D plot, drawn by Cairo
+// (render/plot/) into PNG, SVG or PDF. The drawing is app/draw/figure_images.cpp. A figure is drawn of
+// the paper's moth, of a case (--case) or of a finished run (--run, without running anything:
+// app/figure_source.cpp).
 #pragma once
 
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "core/case/case_spec.hpp"
+#include "core/scene/plot_figure.hpp"
 #include "core/scene/scene.hpp"
 
 namespace flapsim::app {
@@ -32,10 +35,12 @@ struct FigureOptions {
 struct FigureEntry {
   std::string name;  // as typed: `flapsim figure NAME`
   std::string what;  // one line: what it shows and the paper's figure number
-  std::function<scene::Scene(const FigureOptions&)> build;
+  // Exactly one of the two.
+  std::function<scene::Scene(const FigureOptions&)> scene = {};
+  std::function<scene::PlotFigure(const FigureOptions&)> plot = {};
   // Why the figure cannot be drawn of `source` ("the case's motion is heave, not root angles"); "" if
   // it can. Asked before any work.
-  std::function<std::string(const FigureSource&)> unavailable;
+  std::function<std::string(const FigureSource&)> unavailable = {};
 };
 
 // Every figure, in the order `flapsim figures` draws them.
@@ -44,7 +49,7 @@ const std::vector<std::string>& figure_names();
 // Throws InputError listing the valid names unless `name` is one.
 const FigureEntry& find_figure(const std::string& name);
 
-// The options `flapsim figures` takes; `flapsim figure` adds the figure's name.
+// The options `flapsim figures` takes; `flapsim figure` adds the figure's name and file format.
 struct FiguresRequest {
   std::filesystem::path output_dir;      // default: out/figures, or out/<case name> of --case or --run
   std::string size = "1280x720";         // WIDTHxHEIGHT, pixels
@@ -56,6 +61,7 @@ struct FiguresRequest {
 };
 struct FigureRequest : FiguresRequest {
   std::string name = "mesh";
+  std::string format = "png";  // png; svg or pdf for a plot (then --size is in points)
 };
 
 // The case and run a request names (app/figure_source.cpp). Throws InputError for a bad case, a
@@ -77,9 +83,9 @@ Dimensions parse_image_size(const std::string& text);
 FigureOptions parse_figure_options(const FiguresRequest& request, FigureSource source, Dimensions size);
 
 // Checks every option first (InputError naming it; a figure that cannot be drawn of the source is one),
-// then draws the figure through a StagedOutput (so a failure leaves nothing half-written) and prints the
-// image's path. Throws Unavailable (app/commands.hpp) when this build has no renderer or no GL context
-// can be made.
+// then draws the figure into DIR/NAME.FORMAT through a StagedOutput (so a failure leaves nothing
+// half-written) and prints its path. Throws Unavailable (app/commands.hpp) when this build has no
+// renderer, no GL context can be made for a scene or a plot finds no font.
 int draw_figure(const FigureRequest& request);
 
 // `flapsim figures`: every registered figure that can be drawn of the source into DIR/NAME.png with a

@@ -60,13 +60,13 @@ std::string forces_unavailable(const FigureSource& source) {
   return "";
 }
 
-scene::Scene forces_figure(const FigureOptions& options) {
+scene::PlotFigure forces_figure(const FigureOptions& options) {
   const FigureSource& source = options.source;
   if (!source.spec) {
     std::vector<scene::ForceHistory> runs;
     for (const ForcesCase& c : kCases) runs.push_back(last_beat_of(load_case(asset_path(c.asset)), c.name, options.quiet));
-    return scene::forces_figure_scene(
-        "Aerodynamic force over the last wing beat, Manduca sexta at 3.36 m/s (cf. Figs. 6-8)", runs);
+    return scene::forces_plot("Aerodynamic force over the last wing beat, Manduca sexta at 3.36 m/s (cf. Figs. 6–8)",
+                              runs);
   }
   const CaseSpec& spec = *source.spec;
   const scene::ForceHistory beat =
@@ -74,7 +74,7 @@ scene::Scene forces_figure(const FigureOptions& options) {
           ? last_beat_of(spec, spec.name, options.quiet)
           : scene::last_wing_beat(CsvTable::read((source.run_dir / "wing_beat.csv").string()), spec.name,
                                   spec.motion.period());
-  return scene::forces_figure_scene("Aerodynamic force over the last wing beat: " + spec.name, {beat});
+  return scene::forces_plot("Aerodynamic force over the last wing beat: " + spec.name, {beat});
 }
 
 }  // namespace flapsim::app

@@ -14,11 +14,11 @@ std::string roots_unavailable(const FigureSource& source) {
   return "";
 }
 
-scene::Scene roots_figure(const FigureOptions& options) {
+scene::PlotFigure roots_figure(const FigureOptions& options) {
   if (const auto& spec = options.source.spec)
-    return scene::roots_figure_scene(spec->name, spec->motion.angles, spec->motion.frequency_hz);
+    return scene::roots_plot(spec->name, spec->motion.angles, spec->motion.frequency_hz);
   const KinematicsFile kinematics = load_kinematics_toml(asset_path("kinematics/manduca_22hz.toml"));
-  return scene::roots_figure_scene(kinematics.name, kinematics.angles, kinematics.frequency_hz);
+  return scene::roots_plot(kinematics.name, kinematics.angles, kinematics.frequency_hz);
 }
 
 }  // namespace flapsim::app
