@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <string>
 
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
+#include "tests/support/small_flap_case.hpp"
 
 namespace fs = std::filesystem;
 
@@ -39,19 +41,66 @@ TEST_F(FigureCommand, RootsWritesSvgAndPdfWithoutGl) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir() / "figs"), fs::directory_iterator()), 2);
 }
 
-// The README's first command ends in `flapsim`: the figure set, its contact sheet and the wake video.
+// The README's first command ends in `flapsim`: the figure set and its contact sheet into out/figures, the
+// wake video into out/manduca_forced (the directories `figures` and `render` choose themselves).
 TEST_F(FigureCommand, MainJobDrawsTheFigureSetAndTheWakeVideo) {
   const Run r = flapsim("");
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* name : {"mesh", "modes", "roots", "wake", "forces", "contact_sheet"}) {
-    const flapsim::render::Image image = flapsim::test_support::read_png(dir() / "flapsim-out" / (std::string(name) + ".png"));
+    const flapsim::render::Image image = flapsim::test_support::read_png(dir() / "out/figures" / (std::string(name) + ".png"));
     EXPECT_EQ(image.width, 1280) << name;
     EXPECT_EQ(image.height, 720) << name;
   }
-  EXPECT_NE(r.out.find("flapsim-out/contact_sheet.png\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("video -> flapsim-out/wake/manduca_forced.mp4\n"), std::string::npos) << r.out;
-  EXPECT_GT(fs::file_size(dir() / "flapsim-out/wake/manduca_forced.mp4"), 10000u);
-  EXPECT_TRUE(fs::exists(dir() / "flapsim-out/wake/frames/frame_00089.png"));  // 2 beats, 1.5 s each at 30 fps
+  EXPECT_NE(r.out.find("out/figures/contact_sheet.png\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("video -> out/manduca_forced/manduca_forced.mp4\n"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(dir() / "out/manduca_forced/manduca_forced.mp4"), 10000u);
+  EXPECT_TRUE(fs::exists(dir() / "out/manduca_forced/frames/frame_00089.png"));  // 2 beats, 1.5 s each at 30 fps
+}
+
+// Issue 14: the figures of a user's case (--case), and of a finished run drawn from its files without
+// running it again (--run): the same wing beat, so the same image (within the image tests' tolerance,
+// docs/rendering.md); without the file a figure needs, the run
+// cannot make it. What a case cannot make (mesh and modes: no wing model) is refused before any work, and
+// `figures` skips it with a line.
+TEST_F(FigureCommand, FiguresOfACaseAndOfAFinishedRunAreTheSame) {
+  std::ofstream(dir() / "flap.toml") << flapsim::test_support::small_flap_case_toml(2);
+  const Run run = flapsim("run flap.toml -q --no-plot");
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (const char* figure : {"forces", "wake"}) {
+    SCOPED_TRACE(figure);
+    const std::string common = std::string("figure ") + figure + " --size 320x180 --gl osmesa -q";
+    const Run of_case = flapsim(common + " --case flap.toml -o of_case");
+    ASSERT_EQ(of_case.status, 0) << of_case.err;
+    EXPECT_EQ(of_case.out, std::string("of_case/") + figure + ".png\n");
+    const Run of_run = flapsim(common + " --run out/flap -o of_run");
+    ASSERT_EQ(of_run.status, 0) << of_run.err;
+    const std::string png = std::string(figure) + ".png";
+    const flapsim::render::Image a = flapsim::test_support::read_png(dir() / "of_case" / png);
+    const flapsim::render::Image b = flapsim::test_support::read_png(dir() / "of_run" / png);
+    EXPECT_EQ(a.width, 320);
+    // The run's wake is read back from snapshots.bin, not kept in memory: a few edge pixels may differ.
+    const flapsim::test_support::ImageDifference d = flapsim::test_support::compare_images(b, a, {});
+    EXPECT_TRUE(d.matches) << "the run's " << figure << " differs from the case's: " << d.summary();
+  }
+  const Run roots = flapsim("figure roots --case flap.toml --size 320x180");  // default: out/<case name>
+  ASSERT_EQ(roots.status, 0) << roots.err;
+  EXPECT_EQ(roots.out, "out/flap/roots.png\n");
+  fs::remove_all(dir() / "of_case");
+  fs::remove_all(dir() / "of_run");
+  fs::remove(dir() / "out/flap/wing_beat.csv");
+  expect_refused("figure forces --run out/flap", "flapsim: error: figure forces: the run has no wing_beat.csv\n", 2);
+  expect_refused("figure mesh --case flap.toml",
+                 "flapsim: error: figure mesh: the case names no wing model (a [structure] section, or [wing] "
+                 "planform = \"moth\")\n",
+                 2);
+
+  const Run figures = flapsim("figures --case flap.toml --size 320x180 --gl osmesa -o all -q");
+  ASSERT_EQ(figures.status, 0) << figures.err;
+  EXPECT_NE(figures.out.find("mesh: skipped: the case names no wing model"), std::string::npos) << figures.out;
+  EXPECT_NE(figures.out.find("modes: skipped: the case names no wing model"), std::string::npos) << figures.out;
+  for (const char* name : {"roots", "wake", "forces", "contact_sheet"})
+    EXPECT_TRUE(fs::exists(dir() / "all" / (std::string(name) + ".png"))) << name;
+  EXPECT_FALSE(fs::exists(dir() / "all/mesh.png"));
 }
 
 TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
@@ -120,12 +169,14 @@ TEST_F(FigureCommand, FiguresChecksEveryOptionBeforeAnyWork) {
   for (const Case& c : cases) expect_refused(c.args, c.error, 1);  // the file a_file only
 }
 
-// `flapsim modes --animate K`: one period of mode K in frames_per_cycle frames, PNGs and an MP4; a mode
-// beyond those computed, or an odd size, stops before any work.
+// `flapsim modes --animate K`: one period of mode K in frames_per_period frames, PNGs and an MP4, beside the
+// figure of the modes; a mode beyond those computed, or an odd size, stops before any work.
 TEST_F(FigureCommand, ModesAnimateDrawsTheOscillationAndRefusesBadOptions) {
-  const Run r = flapsim("modes moth -o out --animate 2 -n 2 --cycles 1 --frames-per-cycle 8 --size 160x90 --gl osmesa");
+  const Run r = flapsim("modes moth -o out --animate 2 -n 2 --periods 1 --frames-per-period 8 --size 160x90 --gl osmesa");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("wrote out/mode_2.mp4 and 8 frames in out/mode_2/frames\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote out/modes.png, out/mode_2.mp4 and 8 frames in out/mode_2/frames\n"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(flapsim::test_support::read_png(dir() / "out/modes.png").width, 160);
   EXPECT_TRUE(fs::exists(dir() / "out/mode_2/frames/frame_00007.png"));
   EXPECT_FALSE(fs::exists(dir() / "out/mode_2/frames/frame_00008.png"));
   EXPECT_GT(fs::file_size(dir() / "out/mode_2.mp4"), 500u);
