@@ -1,10 +1,12 @@
 // `flapsim view` end to end in headless Chromium (issue 7): the page at the printed URL shows the first run's
 // frame, a mouse drag on the speed slider (real input events on the page, at the slider's place in the image
-// scaled to the img's box) restarts the run, and a new, different frame arrives; a wrong token gets a 403.
+// scaled to the img's box) restarts the run, and a new, different frame arrives; the flow arrow's label is the
+// case's speed; a wrong token gets a 403.
 // The page's img carries data-frame (the frame's number) and data-run ("generation:state:done/steps"),
 // app/view/page/view.js. Needs Debian's chromium (scripts/setup --tests); it fails, never skips, without it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -15,6 +17,7 @@
 
 #include "tests/app/headless_chromium.hpp"
 #include "tests/app/view_process.hpp"
+#include "tests/support/small_flap_case.hpp"
 
 using nlohmann::json;
 
@@ -23,9 +26,9 @@ namespace {
 
 constexpr auto kRunTimeout = std::chrono::seconds(30);
 
-// The page's frame as {frame, run} once the img shows frame `id`, fully loaded; null before.
+// The page's frame as {frame, run} once the img shows frame `id` or a later one, fully loaded; null before.
 std::string frame_shown(const std::string& id) {
-  const std::string shown = "img.dataset.frame === '" + id + "' && img.complete && img.naturalWidth > 0";
+  const std::string shown = "Number(img.dataset.frame) >= " + id + " && img.complete && img.naturalWidth > 0";
   return "(() => { const img = document.getElementById('frame'); return img && " + shown +
          " ? { frame: Number(img.dataset.frame), run: img.dataset.run } : null; })()";
 }
@@ -67,8 +70,9 @@ void drag(BrowserPage& page, const SliderDrag& d) {
   mouse("mouseReleased", d.release, 0);
 }
 
-// The number of the session's last frame of a finished run whose /status satisfies `until`: the frame whose
-// run label says finished (drawn after the run ended; nothing plays, so none comes after it).
+// The number of the session's first frame of a finished run whose /status satisfies `until`: the frame whose
+// run label says finished (drawn after the run ended; the session then plays it, so more of the same run
+// follow).
 std::string settled_frame(const ViewProcess& view, const std::string& step,
                           const std::function<bool(const json&)>& until) {
   const json s = view.wait_status([&](const json& s) { return s["run"]["state"] == "finished" && until(s); });
@@ -130,6 +134,24 @@ TEST_F(Browser, DraggingASliderRestartsTheRunAndChangesTheFrame) {
   const std::string status_line =
       page.evaluate("read the status line", "document.getElementById('status').textContent");
   EXPECT_NE(status_line.find("run " + after["run"].get<std::string>()), std::string::npos) << status_line;
+  EXPECT_EQ(view_->stop(), 0);
+}
+
+// The flow arrow is labelled with the case's speed (issue 14: "U = 1 m/s" whatever the case): a case at
+// 4 m/s, a frame of its finished run on the page, and the texts of that frame's 3-D labels in /status.
+TEST_F(Browser, TheFlowArrowSaysTheCasesSpeed) {
+  std::string at_4_m_s = small_flap_case_toml(2);
+  at_4_m_s.replace(at_4_m_s.find("speed = 3.0"), 11, "speed = 4.0");
+  view_.reset();
+  view_.emplace(at_4_m_s);
+  ASSERT_GT(view_->port(), 0) << "flapsim view printed: " << view_->url();
+  HeadlessChromium chromium(*chromium_);
+  BrowserPage page(chromium);
+  page.call("open the session's URL", "Page.navigate", {{"url", url()}});
+  const std::string finished = settled_frame(*view_, "wait for the run to finish", [](const json&) { return true; });
+  page.wait_for("wait for a frame of the finished run", frame_shown(finished), kRunTimeout);
+  const json labels = view_->status()["labels"];
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), json("U = 4 m/s")), 1) << labels.dump();
   EXPECT_EQ(view_->stop(), 0);
 }
 

@@ -29,12 +29,6 @@ namespace {
 
 using Signals = flapsim::test_support::CommandTest;
 
-std::string contents_of(const fs::path& file) {
-  std::stringstream s;
-  s << std::ifstream(file).rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -87,7 +81,7 @@ fs::path staging_with_rows(const fs::path& dir, std::size_t rows) {
   while (std::chrono::steady_clock::now() < deadline) {
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().filename().string().rfind(".flapsim-staging-", 0) == 0 &&
-          lines_of(contents_of(e.path() / "forces.csv")).size() > rows)
+          lines_of(Signals::contents(e.path() / "forces.csv")).size() > rows)
         return e.path();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

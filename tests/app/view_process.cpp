@@ -48,11 +48,13 @@ std::optional<int> wait_exit(pid_t pid, std::chrono::milliseconds timeout) {
 
 }  // namespace
 
-ViewProcess::ViewProcess() {
+std::string ViewProcess::default_case() { return small_flap_case_toml(2); }
+
+ViewProcess::ViewProcess(const std::string& case_toml) {
   std::random_device rd;
   dir_ = fs::temp_directory_path() / ("flapsim-view-server-" + std::to_string(rd()) + std::to_string(rd()));
   fs::create_directories(dir_);
-  std::ofstream(dir_ / "flap.toml") << small_flap_case_toml(2);
+  std::ofstream(dir_ / "flap.toml") << case_toml;
   int out[2];
   if (pipe(out) != 0) return;
   pid_ = fork();

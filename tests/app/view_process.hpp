@@ -32,8 +32,9 @@ constexpr double kDraggedSpeed = 9.0;  // m/s
 
 class ViewProcess {
  public:
-  // Starts `flapsim view flap.toml --port 0 --size 320x180 --gl osmesa`; waits up to 30 s for its URL.
-  ViewProcess();
+  // Starts `flapsim view flap.toml --port 0 --size 320x180 --gl osmesa` with `case_toml` as flap.toml (the
+  // small flap case at 3 m/s unless given); waits up to 30 s for its URL.
+  explicit ViewProcess(const std::string& case_toml = default_case());
   ~ViewProcess();  // stop(), then the scratch directory goes
   ViewProcess(const ViewProcess&) = delete;
   ViewProcess& operator=(const ViewProcess&) = delete;
@@ -62,6 +63,8 @@ class ViewProcess {
   int stop();
 
  private:
+  static std::string default_case();
+
   std::filesystem::path dir_;
   pid_t pid_ = -1;
   int stdout_fd_ = -1;  // its standard output, kept open while it runs

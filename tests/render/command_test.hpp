@@ -51,6 +51,8 @@ class CommandTest : public ::testing::Test {
     return run;
   }
 
+
+ public:
   // The bytes of a file ("" if it cannot be read).
   static std::string contents(const std::filesystem::path& file) {
     std::stringstream s;
@@ -58,6 +60,7 @@ class CommandTest : public ::testing::Test {
     return s.str();
   }
 
+ protected:
   // `flapsim <args>` stops before any work: exit status 2, one stderr line containing `error`, nothing
   // on stdout, and the scratch directory still holding only its `entries` entries.
   void expect_refused(const std::string& args, const std::string& error, long entries) const {
