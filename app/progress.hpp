@@ -1,7 +1,7 @@
 // Progress of a long task on stderr. On a terminal a bar redrawn in place at most ten times a second:
 // "run tiny [########------]  73/149  elapsed 1.2 s  ETA 1.3 s". Otherwise (a log, a pipe, a test) whole
 // lines, only for a task that has run a second, and then at most one a second: each time another tenth
-// of the task is done or a minute has passed, and a closing line when it ends:
+// of the task is done or 30 s have passed, and a closing line when it ends:
 // "flapsim: run tiny: 73/149 (49 %), elapsed 1.2 s, ETA 1.3 s". Nothing when the user asked for quiet.
 #pragma once
 

@@ -36,8 +36,12 @@ int animate_mode(const ModesResult& result, const ModeAnimation& a, const std::f
   const std::string name = "mode_" + std::to_string(a.mode);
   StagedOutput out(dir, print_note);
   try {
-    render::OffscreenRenderer renderer(render::parse_gl_backend(a.gl, "--gl"), size.first, size.second);
-    render::write_png(renderer.render(scene::modes_figure_scene(result.model, result.modes)), out.file("modes.png"));
+    const render::GlBackend backend = render::parse_gl_backend(a.gl, "--gl");
+    {  // the figure of the modes, with a figure's samples
+      render::OffscreenRenderer figure(backend, size.first, size.second);
+      render::write_png(figure.render(scene::modes_figure_scene(result.model, result.modes)), out.file("modes.png"));
+    }
+    render::OffscreenRenderer renderer(backend, size.first, size.second, render::kAnimationSamples);
     render::PngSequenceSink frames(out.file(name + "/frames"));
     render::VideoSink video(out.file(name + ".mp4"), size.first, size.second, a.fps);
     const StopRequest stop;

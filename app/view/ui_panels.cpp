@@ -6,12 +6,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iterator>
 #include <utility>
 
-#include "app/commands.hpp"
 #include "app/view/session_scene.hpp"
+#include "render/ui_fonts.hpp"
 
 namespace flapsim::view {
 namespace {
@@ -19,7 +18,6 @@ namespace {
 constexpr float kDeltaTime = 1.0f / 60.0f;
 constexpr double kOrbitDegPerPixel = 0.4;  // at UI scale 1
 constexpr double kZoomPerWheelStep = 1.1;
-constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";  // fonts-dejavu-core
 constexpr float kDefaultFontPx = 13;  // ImGui's default style is sized for it
 
 // Every label a widget shows to its right: the widest sets the width of the widgets (panel_item_width).
@@ -224,14 +222,14 @@ UiPanels::UiPanels(int width, int height, int ui_scale) : width_(width), height_
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DeltaTime = kDeltaTime;
   for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeyMap[k] = k;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(kFontFile, ec)) {
+  const float font_px = panel_font_px(height);
+  try {
+    render::add_ui_fonts(*io.Fonts, font_px);  // the overlay's DejaVu Sans, its default font
+  } catch (const render::FontUnavailable&) {
     ImGui::DestroyContext(context_);
     ImGui::SetCurrentContext(previous);
-    throw app::Unavailable(std::string("the session's font ") + kFontFile + " is missing: install fonts-dejavu-core");
+    throw;
   }
-  const float font_px = panel_font_px(height);
-  io.Fonts->AddFontFromFileTTF(kFontFile, font_px);
   unsigned char* pixels = nullptr;
   int w = 0, h = 0;
   io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // builds the atlas; the painter uploads it

@@ -65,7 +65,7 @@ struct PanelResult {
 
 class UiPanels {
  public:
-  // Throws app::Unavailable when the font file is missing.
+  // Throws render::FontUnavailable when a font file is missing (render/ui_fonts.hpp).
   UiPanels(int width, int height, int ui_scale);
   ~UiPanels();
   UiPanels(const UiPanels&) = delete;
