@@ -1,6 +1,7 @@
 // `flapsim check CASE.toml`: reads and validates a case, builds its geometry and motion, and prints what
-// it describes and where `flapsim run` would write it, without running it; then, on stderr, the warnings
-// the run would start with (core/case/case_warnings.hpp). A bad case prints its one-line error and exits 2.
+// it describes, where `flapsim run` would write it and what it will cost (core/case/run_cost.hpp), without
+// running it; then, on stderr, the warnings the run would start with (core/case/case_warnings.hpp, a slow
+// step). A bad case, or one past the memory budget (--max-memory), prints its one-line error and exits 2.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -9,6 +10,7 @@
 #include "app/output_dir.hpp"
 #include "core/case/case_run.hpp"
 #include "core/case/case_warnings.hpp"
+#include "core/case/input/wing_model_file.hpp"
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
 
@@ -22,6 +24,7 @@ const char* wake_name(WakeModel w) {
     case WakeModel::none: return "none (bound circulation only)";
     case WakeModel::prescribed: return "prescribed (shed rows convect with the freestream)";
     case WakeModel::free: return "free (shed rows move with the local velocity)";
+    case WakeModel::particles: return "particles (older shed rows become vortex particles)";
   }
   return "?";
 }
@@ -44,8 +47,8 @@ std::string motion_text(const MotionSpec& m) {
   return "?";
 }
 
-int check(const std::string& case_file) {
-  const CaseRun run(load_case(case_file));  // validates what `run` would, the solver's settings too
+int check(const std::string& case_file, const RunBudget& budget) {
+  const CaseRun run(load_case(case_file), budget);  // validates what `run` would, the solver's settings too
   const CaseSpec& spec = run.spec();
   const CaseModel& model = run.model();
   const auto& w = spec.wing;
@@ -74,9 +77,15 @@ int check(const std::string& case_file) {
   std::printf("time      dt %s s, %d steps, the last at t = %s s", g(t.dt).c_str(), t.steps, g(t_last).c_str());
   if (spec.motion.periodic()) std::printf(" (%s cycles)", g(t_last / spec.motion.period()).c_str());
   std::printf("\n");
+  const RunCost cost = estimate_run_cost(spec);
+  std::printf("cost      about %s of memory (budget %s); on one core about %s for step 0, %s for the last, %s in all%s\n",
+              format_bytes(cost.memory_bytes).c_str(), format_bytes(budget.max_memory_bytes).c_str(),
+              about_seconds(cost.first_step_s).c_str(), about_seconds(cost.last_step_s).c_str(),
+              about_seconds(cost.total_s).c_str(),
+              spec.coupling.condition == WingCondition::Free ? " (a free wing: per iteration)" : "");
   if (const auto& st = spec.structure)
     std::printf("structure %s, %s dofs, %s skin, %d modes\n", st->model_or_moth().string().c_str(),
-                name_of(kDofSetNames, st->dofs), name_of(kSkinModelNames, st->skin),
+                name_of(kDofSetNames, st->dofs), name_of(kSkinModelNames, st->skin_for(load_wing_model(st->model_or_moth()))),
                 st->modes);
   if (spec.structure) {
     const CouplingOptions& c = spec.coupling;
@@ -88,17 +97,32 @@ int check(const std::string& case_file) {
                   c.spline.kind == SplineKind::FiniteSurface ? "finite surface" : "infinite plate", g(c.tolerance).c_str(),
                   c.max_iterations, c.stop_on_nonconvergence ? "stop if a step does not converge" : "continue past a step that does not converge");
   }
+  if (const auto warning = slow_step_warning(spec, cost, budget)) std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
   for (const std::string& warning : case_warnings(spec)) std::fprintf(stderr, "flapsim: warning: %s\n", warning.c_str());
   return kExitOk;
 }
 
 }  // namespace
 
+void add_max_memory_option(CLI::App& cmd, RunBudget& budget) {
+  cmd.add_option_function<std::string>(
+         "--max-memory",
+         [&budget](const std::string& text) {
+           const auto bytes = parse_byte_size(text);
+           if (!bytes) throw CLI::ValidationError("--max-memory", "expected a size such as 8G, 512M or 1000000, got '" + text + "'");
+           budget.max_memory_bytes = *bytes;
+         },
+         "Refuse a case estimated to need more memory than this (default 8G)")
+      ->type_name("SIZE");
+}
+
 void register_check_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check", "Validate a case file and print what it describes, without running it");
   static std::string case_file;
+  static RunBudget budget;
   cmd->add_option("case", case_file, "The case file (CASE.toml)")->required()->type_name("CASE");
-  cmd->callback([&action] { action = [] { return check(case_file); }; });
+  add_max_memory_option(*cmd, budget);
+  cmd->callback([&action] { action = [] { return check(case_file, budget); }; });
 }
 
 }  // namespace flapsim::app

@@ -28,6 +28,7 @@ struct RunArgs {
   int steps = 0;        // 0: the case's
   bool vtk = false;     // convert snapshots.bin into vtk/ after the run
   bool plot = true;     // wing_beat.png for a root-angle motion
+  RunBudget budget;     // --max-memory
 };
 
 // DIR/wing_beat.png, listed in the summary; any failure is a warning in the summary and on stderr.
@@ -47,7 +48,9 @@ int run(const RunArgs& args) {
     throw InputError("--vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off");
   CaseSpec spec = load_case(args.case_file);
   if (args.steps > 0) spec.time.steps = args.steps;
-  CaseRun case_run(std::move(spec));  // everything validated here, before any output exists
+  CaseRun case_run(std::move(spec), args.budget);  // everything validated here, before any output exists
+  if (const auto warning = slow_step_warning(case_run.spec(), estimate_run_cost(case_run.spec()), args.budget))
+    std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
   const std::filesystem::path dir = output_dir(args.out_dir, case_run.spec().name, case_run.spec().file.string());
   const StopRequest stop;
   StagedOutput out(dir, print_note);
@@ -83,6 +86,7 @@ void register_run_command(CLI::App& app, Action& action) {
       ->check(integer_in(1, kMaxSteps))->type_name("N");
   cmd->add_flag("!--no-snapshots", args.job.snapshots, "Do not write snapshots.bin");
   cmd->add_flag("!--no-plot", args.plot, "Do not draw wing_beat.png (root-angle motions)");
+  add_max_memory_option(*cmd, args.budget);
   cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
   cmd->add_option("--fault-step", args.job.fault_step)->group("");

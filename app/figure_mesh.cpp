@@ -2,6 +2,7 @@
 // panels (the case's by default) on its planform.
 #include "app/figure_scenes.hpp"
 #include "core/case/input/wing_model_file.hpp"
+#include "core/common/errors.hpp"
 #include "core/geometry/lattice.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/model/mass_properties.hpp"
@@ -22,7 +23,9 @@ std::string mesh_unavailable(const FigureSource& source) {
 scene::Scene mesh_figure(const FigureOptions& options) {
   const auto& spec = options.source.spec;
   const WingModel model = load_wing_model(spec ? case_wing_model(*spec) : asset_path("moth/model.toml"));
-  const Lattice lattice = make_lattice(model.planform, options.lattice);
+  if (!model.planform)  // a bare structure: no surface to put a lattice on
+    throw InputError(model.source.string(), 0, "outline: missing; the mesh figure draws a lattice on the model's outline");
+  const Lattice lattice = make_lattice(*model.planform, options.lattice);
   return scene::mesh_figure_scene(model, lattice, mass_properties(model).mass);
 }
 

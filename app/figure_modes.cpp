@@ -1,7 +1,6 @@
 // `modes` (Fig. 3): the first four natural modes of the shipped moth model, or of the structure a case
 // names ([structure], else its moth [wing] model), as `flapsim modes` finds them.
 #include "app/figure_scenes.hpp"
-#include "core/case/input/wing_model_file.hpp"
 #include "core/case/modes_job.hpp"
 #include "core/scene/modes_figure.hpp"
 
@@ -14,8 +13,8 @@ scene::Scene modes_figure(const FigureOptions& figure) {
   StructureOptions options = spec ? spec->structure.value_or(StructureOptions{}) : modes_job_options(ModesJob{});
   if (spec) options.model = case_wing_model(*spec);
   options.modes = 4;
-  const FeModel model = assemble_fe_model(load_wing_model(options.model), options);
-  return scene::modes_figure_scene(model, modal_analysis(model, {.modes = options.modes}));
+  const ModesResult result = find_modes(options);
+  return scene::modes_figure_scene(result.model, result.modes);
 }
 
 }  // namespace flapsim::app

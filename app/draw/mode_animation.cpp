@@ -32,16 +32,12 @@ int animate_mode(const ModesResult& result, const ModeAnimation& a, const std::f
   check_mode_animation(a, static_cast<int>(result.modes.size()));
   const Dimensions size = parse_image_size(a.size);
   const Mode& mode = result.modes[a.mode - 1];
-  const double exaggeration = 0.25 * result.model.wing.planform.span();  // as the modes figure draws it
+  const double exaggeration = 0.25 * result.model.wing.span();  // as the modes figure draws it
   const std::string name = "mode_" + std::to_string(a.mode);
   StagedOutput out(dir, print_note);
   try {
-    const render::GlBackend backend = render::parse_gl_backend(a.gl, "--gl");
-    {  // the figure of the modes, with a figure's samples
-      render::OffscreenRenderer figure(backend, size.first, size.second);
-      render::write_png(figure.render(scene::modes_figure_scene(result.model, result.modes)), out.file("modes.png"));
-    }
-    render::OffscreenRenderer renderer(backend, size.first, size.second, render::kAnimationSamples);
+    render::OffscreenRenderer renderer(render::parse_gl_backend(a.gl, "--gl"), size.first, size.second,
+                                       render::kAnimationSamples);
     render::PngSequenceSink frames(out.file(name + "/frames"));
     render::VideoSink video(out.file(name + ".mp4"), size.first, size.second, a.fps);
     const StopRequest stop;

@@ -1,7 +1,7 @@
-// `flapsim modes --animate K`: mode K oscillating, drawn into DIR/mode_K/ as PNG frames and DIR/mode_K.mp4,
-// and the figure of the modes found (the `modes` figure, Fig. 3) as DIR/modes.png. The oscillation is
-// shown slowed down: one period of the mode lasts `frames_per_period` frames, whatever its frequency (the
-// panel names it).
+// `flapsim modes --animate K`: mode K oscillating, drawn into DIR/mode_K/ as PNG frames and DIR/mode_K.mp4
+// (DIR/modes.png, the figure of the modes found, is app/draw/modes_plot.hpp's). The oscillation is shown
+// slowed down: one period of the mode lasts `frames_per_period` frames, whatever its frequency (the panel
+// names it).
 #pragma once
 
 #include <filesystem>

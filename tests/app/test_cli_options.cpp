@@ -71,6 +71,13 @@ TEST_F(CliOptions, EveryBadCommandLineExitsTwoWithOneLine) {
       {"modes moth --animate 0",
        "flapsim: error: --animate: expected an integer >= 1, got '0'; see 'flapsim modes --help'"},
       {"render c.toml --fps", "flapsim: error: --fps: 1 required FPS missing; see 'flapsim render --help'"},
+      {"modes moth --refine 0",
+       "flapsim: error: --refine: expected an integer in 1 .. 64, got '0'; see 'flapsim modes --help'"},
+      {"check c.toml --max-memory lots",
+       "flapsim: error: --max-memory: expected a size such as 8G, 512M or 1000000, got 'lots'; see 'flapsim check "
+       "--help'"},
+      {"calibrate moth --target 144 --max-iterations 0",
+       "flapsim: error: --max-iterations: expected an integer in 1 .. 10000, got '0'; see 'flapsim calibrate --help'"},
   };
   for (const Case& c : cases) {
     const Run r = flapsim(c.args);
@@ -82,7 +89,7 @@ TEST_F(CliOptions, EveryBadCommandLineExitsTwoWithOneLine) {
 }
 
 TEST_F(CliOptions, HelpTextsFitInAHundredColumnsAndShowNoFlagDefaults) {
-  for (const char* command : {"", "run", "check", "render", "view", "figure", "figures", "modes"}) {
+  for (const char* command : {"", "run", "check", "render", "view", "figure", "figures", "modes", "calibrate"}) {
     const Run r = flapsim(std::string(command) + " --help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_EQ(r.err, "") << command;

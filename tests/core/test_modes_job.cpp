@@ -32,6 +32,14 @@ const std::map<std::string, std::string> kStrip = {
     {"outline.csv", "x_m,y_m\n0,0\n0.01,0\n0.01,0.02\n0,0.02\n"},
 };
 
+ModesJob job_of(const std::string& input, const fs::path& output_dir, std::optional<int> modes) {
+  ModesJob job;
+  job.input = input;
+  job.output_dir = output_dir;
+  job.modes = modes;
+  return job;
+}
+
 class ModesJobTest : public ::testing::Test {
  protected:
   ModesJobTest() {
@@ -63,7 +71,7 @@ class ModesJobTest : public ::testing::Test {
 // hold one row per mode and one per node and mode, shapes scaled to max |w| = 1, the same frequencies as
 // a direct modal analysis.
 TEST_F(ModesJobTest, WritesModesAndShapes) {
-  const ModesJob job{(dir_ / "strip" / "model.toml").string(), dir_ / "out", 3};
+  const ModesJob job = job_of((dir_ / "strip" / "model.toml").string(), dir_ / "out", 3);
   const ModesResult result = run_modes_job(job);
   const auto direct = modal_analysis(result.model, {.modes = 3});
   const CsvTable modes = CsvTable::read((dir_ / "out" / "modes.csv").string());
@@ -91,30 +99,74 @@ TEST_F(ModesJobTest, CaseFileStructureSection) {
   const fs::path case_file = write("case.toml",
                                    "name = \"c\"\n[structure]\nmodel = \"strip/model.toml\"\nskin = \"plate\"\n"
                                    "dofs = \"full\"\nstiffness_factor = 2\nmodes = 5\n");
-  const StructureOptions o = modes_job_options({case_file.string(), dir_ / "out", std::nullopt});
+  const StructureOptions o = modes_job_options(job_of(case_file.string(), dir_ / "out", std::nullopt));
   EXPECT_EQ(o.model, dir_ / "strip" / "model.toml");
   EXPECT_EQ(o.skin, SkinModel::Plate);
   EXPECT_EQ(o.dofs, DofSet::Full);
   EXPECT_EQ(o.stiffness_factor, 2.0);
   EXPECT_EQ(o.modes, 5);
-  EXPECT_EQ(modes_job_options({case_file.string(), dir_ / "out", 2}).modes, 2);
-  EXPECT_EQ(modes_job_options({"moth", dir_ / "out", std::nullopt}).model, asset_path("moth/model.toml"));
+  EXPECT_EQ(modes_job_options(job_of(case_file.string(), dir_ / "out", 2)).modes, 2);
+  EXPECT_EQ(modes_job_options(job_of("moth", dir_ / "out", std::nullopt)).model, asset_path("moth/model.toml"));
   const fs::path moth_case = write("moth_case.toml", "[wing]\nplanform = \"moth\"\n");
-  EXPECT_EQ(modes_job_options({moth_case.string(), dir_ / "out", std::nullopt}).model, asset_path("moth/model.toml"));
+  EXPECT_EQ(modes_job_options(job_of(moth_case.string(), dir_ / "out", std::nullopt)).model, asset_path("moth/model.toml"));
 }
 
 // Bad input stops with one line naming the file and the problem, and leaves no output directory: the
-// loader's checks (here a model without a clamped node), the [structure] parser's, and a case without a model.
+// model's checks (here a model without a clamped node), the [structure] parser's, and a case without a model.
 TEST_F(ModesJobTest, BadInputWritesNothing) {
   write("strip/nodes.csv", "id,x_m,y_m,clamped\n1,0,0,0\n2,0.01,0,0\n3,0,0.01,0\n4,0.01,0.01,0\n5,0,0.02,0\n6,0.01,0.02,0\n");
-  EXPECT_EQ(error_of({(dir_ / "strip" / "model.toml").string(), dir_ / "out", 3}),
-            (dir_ / "strip" / "elements.csv").string() +
-                ":2: beam 1 belongs to a vein network that reaches no clamped node");
+  EXPECT_EQ(error_of(job_of((dir_ / "strip" / "model.toml").string(), dir_ / "out", 3)),
+            (dir_ / "strip" / "model.toml").string() +
+                ": stiffness matrix is singular: the model can translate in z, rotate about x and rotate about y "
+                "(no clamped node?)");
   const fs::path bad = write("bad.toml", "[structure]\nmodel = \"strip/model.toml\"\nskin = \"shell\"\n");
-  EXPECT_EQ(error_of({bad.string(), dir_ / "out", 3}),
+  EXPECT_EQ(error_of(job_of(bad.string(), dir_ / "out", 3)),
             bad.string() + ":3: [structure] skin: expected one of 'membrane', 'plate', got \"shell\"");
   const fs::path none = write("none.toml", "[wing]\nspan = 1.0\nchord = 0.2\n");
-  EXPECT_EQ(error_of({none.string(), dir_ / "out", 3}),
+  EXPECT_EQ(error_of(job_of(none.string(), dir_ / "out", 3)),
             none.string() + ": no wing model: give [structure] model, or [wing] planform = \"moth\" (or pass a model.toml)");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// The job's --skin, --factor and --dofs override a case's [structure] (and a model's own).
+TEST_F(ModesJobTest, OptionsOverrideTheCase) {
+  const fs::path case_file = write("case.toml", "[structure]\nmodel = \"strip/model.toml\"\nskin = \"plate\"\n"
+                                                "stiffness_factor = 2\n");
+  ModesJob job = job_of(case_file.string(), dir_ / "out", std::nullopt);
+  job.skin = SkinModel::Membrane;
+  job.stiffness_factor = 5.0;
+  job.dofs = DofSet::Full;
+  const StructureOptions o = modes_job_options(job);
+  EXPECT_EQ(o.skin, SkinModel::Membrane);
+  EXPECT_EQ(o.stiffness_factor, 5.0);
+  EXPECT_EQ(o.dofs, DofSet::Full);
+  job.refine = 0;
+  EXPECT_EQ(error_of(job), "--refine: expected a whole number >= 1, got 0");
+}
+
+// --refine K --write-model DIR: the refined model as analysed (its zones, root spring, skin and factor)
+// written as files; reading them back gives the same K and M bit for bit, and so the same modes, with no
+// options.
+TEST_F(ModesJobTest, RefinedModelWrittenAndReadBack) {
+  write("strip/nodes.csv", "id,x_m,y_m,clamped,root_spring_N_m_per_rad\n1,0,0,1,0.003\n2,0.01,0,1,\n3,0,0.01,0,\n"
+                           "4,0.01,0.01,0,\n5,0,0.02,0,\n6,0.01,0.02,0,\n");
+  std::ofstream(dir_ / "strip" / "model.toml", std::ios::app)
+      << "[zones.tip]\nelements = [2, 4, 8]\nbeam_bending_factor = 3.5\nplate_bending_factor = 0.7\n";
+  ModesJob job = job_of((dir_ / "strip" / "model.toml").string(), dir_ / "out", 4);
+  job.skin = SkinModel::Plate;
+  job.stiffness_factor = 1.3;
+  job.refine = 3;
+  job.model_output = dir_ / "fine";
+  const ModesResult refined = run_modes_job(job);
+  const ModesResult read_back = run_modes_job(job_of((dir_ / "fine" / "model.toml").string(), dir_ / "out2", 4));
+  EXPECT_EQ(read_back.model.wing.skin, SkinModel::Plate);
+  EXPECT_EQ(read_back.model.wing.out_of_plane_stiffness_factor, 1.3);
+  ASSERT_EQ(read_back.model.wing.stiffness_zones.size(), 1u);
+  EXPECT_EQ(read_back.model.wing.stiffness_zones[0].factor(StiffnessTerm::BeamBending), 3.5);
+  EXPECT_EQ(read_back.model.wing.elements.size(), refined.model.wing.elements.size());  // 6 x 3 beams, 2 x 9 quads
+  EXPECT_EQ(read_back.model.wing.elements.size(), 36u);
+  EXPECT_EQ(read_back.model.wing.nodes[0].root_spring, 0.003);
+  EXPECT_EQ((read_back.model.K - refined.model.K).norm(), 0.0);
+  EXPECT_EQ((read_back.model.M - refined.model.M).norm(), 0.0);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(read_back.modes[k].frequency_hz, refined.modes[k].frequency_hz);
 }

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <string>
 
+#include "core/io/staged_output.hpp"
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
 #include "tests/support/small_flap_case.hpp"
@@ -170,13 +171,15 @@ TEST_F(FigureCommand, FiguresChecksEveryOptionBeforeAnyWork) {
 }
 
 // `flapsim modes --animate K`: one period of mode K in frames_per_period frames, PNGs and an MP4, beside the
-// figure of the modes; a mode beyond those computed, or an odd size, stops before any work.
+// figure of the modes at the same --size; a mode beyond those computed, or an odd size, stops before any work.
 TEST_F(FigureCommand, ModesAnimateDrawsTheOscillationAndRefusesBadOptions) {
   const Run r = flapsim("modes moth -o out --animate 2 -n 2 --periods 1 --frames-per-period 8 --size 160x90 --gl osmesa");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("wrote out/modes.png, out/mode_2.mp4 and 8 frames in out/mode_2/frames\n"), std::string::npos)
+  EXPECT_NE(r.out.find("wrote out/modes.csv, mode_shapes.csv and modes.png\nwrote out/mode_2.mp4 and 8 frames in "
+                       "out/mode_2/frames\n"),
+            std::string::npos)
       << r.out;
-  EXPECT_EQ(flapsim::test_support::read_png(dir() / "out/modes.png").width, 160);
+  EXPECT_EQ(flapsim::test_support::read_png(dir() / "out/modes.png").width, 160);  // --size draws it too
   EXPECT_TRUE(fs::exists(dir() / "out/mode_2/frames/frame_00007.png"));
   EXPECT_FALSE(fs::exists(dir() / "out/mode_2/frames/frame_00008.png"));
   EXPECT_GT(fs::file_size(dir() / "out/mode_2.mp4"), 500u);
@@ -188,4 +191,21 @@ TEST_F(FigureCommand, ModesAnimateDrawsTheOscillationAndRefusesBadOptions) {
   expect_refused("modes moth -o out --animate 5", "flapsim: error: --animate: mode 5 asked for, but only 4 modes are "
                                                   "computed (raise -n)\n", 0);
   expect_refused("modes moth -o out --animate 1 --size 161x90", "--size: a video needs an even width and height", 0);
+}
+
+// `flapsim modes` draws DIR/modes.png for the model it is given: the calibrated moth (plate skin, its own
+// zone factors) and the shipped one give different pictures of the paper's Fig. 3 size.
+TEST_F(FigureCommand, ModesDrawsThePictureOfTheModelItIsGiven) {
+  const Run calibrated =
+      flapsim("modes '" + flapsim::asset_path("moth/calibrated/model.toml").string() + "' -o calibrated");
+  ASSERT_EQ(calibrated.status, 0) << calibrated.err;
+  EXPECT_NE(calibrated.out.find("wrote calibrated/modes.csv, mode_shapes.csv and modes.png\n"), std::string::npos)
+      << calibrated.out;
+  const Run moth = flapsim("modes moth -o moth");
+  ASSERT_EQ(moth.status, 0) << moth.err;
+  const flapsim::render::Image a = flapsim::test_support::read_png(dir() / "calibrated/modes.png");
+  const flapsim::render::Image b = flapsim::test_support::read_png(dir() / "moth/modes.png");
+  EXPECT_EQ(a.width, 1280);
+  EXPECT_EQ(a.height, 720);
+  EXPECT_NE(a.rgba, b.rgba);
 }
