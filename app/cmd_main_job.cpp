@@ -1,7 +1,8 @@
 // `flapsim` with no command: the main job on the built-in moth. The paper's figure set and its contact
-// sheet into out/figures/ (`flapsim figures`), then two wing beats of the forced moth pair and its wake
-// drawn into out/manduca_forced/ as PNG frames and out/manduca_forced/manduca_forced.mp4 (`flapsim
-// render --video`): the directories those commands choose themselves (app/output_dir.hpp).
+// sheet into out/figures/ (`flapsim figures`), then four wing beats of the forced moth pair and its
+// vortex-particle wake (assets/cases/manduca_long.toml) drawn into out/manduca_long/ as PNG frames and
+// out/manduca_long/manduca_long.mp4 (`flapsim render --video`): the directories those commands choose
+// themselves (app/output_dir.hpp).
 #include "app/commands.hpp"
 #include "app/draw/render_job.hpp"
 #include "app/figure.hpp"
@@ -13,8 +14,8 @@ namespace {
 int main_job() {
   if (const int status = draw_figures(FiguresRequest{}); status != kExitOk) return status;
   RenderRequest wake;
-  wake.case_file = asset_path("cases/manduca_forced.toml").string();
-  wake.cycles = 2;
+  wake.case_file = asset_path("cases/manduca_long.toml").string();
+  wake.cycles = 4;
   wake.video = true;
   return render_case(wake);
 }

@@ -30,7 +30,7 @@ scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, c
   scene::WingSceneOptions o;
   o.freestream = freestream;
   o.field = state.draw.field;
-  o.wake_lines = state.draw.wake;
+  o.wake_lines = o.particles = state.draw.wake;
   o.wireframe = state.draw.panel_edges;
   o.veins = o.nodes = state.draw.veins;
   o.camera = state.orbit;

@@ -8,6 +8,8 @@
 #include <iterator>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/io/staged_output.hpp"
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
@@ -43,7 +45,7 @@ TEST_F(FigureCommand, RootsWritesSvgAndPdfWithoutGl) {
 }
 
 // The README's first command ends in `flapsim`: the figure set and its contact sheet into out/figures, the
-// wake video into out/manduca_forced (the directories `figures` and `render` choose themselves).
+// wake video into out/manduca_long (the directories `figures` and `render` choose themselves).
 TEST_F(FigureCommand, MainJobDrawsTheFigureSetAndTheWakeVideo) {
   const Run r = flapsim("");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -53,9 +55,12 @@ TEST_F(FigureCommand, MainJobDrawsTheFigureSetAndTheWakeVideo) {
     EXPECT_EQ(image.height, 720) << name;
   }
   EXPECT_NE(r.out.find("out/figures/contact_sheet.png\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("video -> out/manduca_forced/manduca_forced.mp4\n"), std::string::npos) << r.out;
-  EXPECT_GT(fs::file_size(dir() / "out/manduca_forced/manduca_forced.mp4"), 10000u);
-  EXPECT_TRUE(fs::exists(dir() / "out/manduca_forced/frames/frame_00089.png"));  // 2 beats, 1.5 s each at 30 fps
+  EXPECT_NE(r.out.find("video -> out/manduca_long/manduca_long.mp4\n"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(dir() / "out/manduca_long/manduca_long.mp4"), 10000u);
+  EXPECT_TRUE(fs::exists(dir() / "out/manduca_long/frames/frame_00179.png"));  // 4 beats, 1.5 s each at 30 fps
+  const auto summary = nlohmann::json::parse(contents(dir() / "out/manduca_long/summary.json"));
+  EXPECT_EQ(summary["steps"], 161);  // 4 beats of 40 steps, and step 0
+  EXPECT_GT(summary["particle_wake"]["particles"].get<int>(), 0);
 }
 
 // Issue 14: the figures of a user's case (--case), and of a finished run drawn from its files without
