@@ -29,10 +29,15 @@ constexpr ForcesCase kCases[] = {
     {"no wake", "cases/manduca_nowake.toml"},
 };
 
+// In the system's temporary directory (TMPDIR, else /tmp): a TMPDIR that names no directory is the user's
+// to fix, so it is said plainly rather than as the library's "temp_directory_path" error.
 std::filesystem::path scratch_dir() {
   static std::atomic<int> serial{0};
-  return std::filesystem::temp_directory_path() /
-         ("flapsim-forces-" + std::to_string(::getpid()) + "-" + std::to_string(serial++));
+  std::error_code error;
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(error);
+  if (error)
+    throw InputError("no temporary directory for the forces figure's runs (TMPDIR, else /tmp): " + error.message());
+  return tmp / ("flapsim-forces-" + std::to_string(::getpid()) + "-" + std::to_string(serial++));
 }
 
 scene::ForceHistory last_beat_of(CaseSpec spec, const std::string& legend, bool quiet) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -131,6 +132,22 @@ TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
        "(svg and pdf: roots, forces)\n"},
   };
   for (const Case& c : cases) expect_refused(c.args, c.error, 0);
+}
+
+// The forces figure runs the moth cases in the system's temporary directory: a TMPDIR that names no
+// directory stops it with a line saying so (exit 2), before any run and with nothing written.
+TEST_F(FigureCommand, ForcesSaysSoWhenTmpdirNamesNoDirectory) {
+  const std::string missing = (dir() / "no_such_dir").string();
+  const char* saved = std::getenv("TMPDIR");
+  const std::string previous = saved ? saved : "";
+  setenv("TMPDIR", missing.c_str(), 1);
+  const Run r = flapsim("figure forces -o figs --size 320x180 -q");
+  if (saved) setenv("TMPDIR", previous.c_str(), 1); else unsetenv("TMPDIR");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("no temporary directory for the forces figure's runs (TMPDIR, else /tmp): "), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "figs"));
 }
 
 // The paper's figure set: every registered figure at the requested size, a progress line each, and the
