@@ -1,4 +1,4 @@
-// `flapsim calibrate MODEL_OR_CASE --target F1,F2,... [--labels L1,L2,...] [--parameters P1,P2,...] -o DIR`:
+// `flapsim calibrate MODEL_OR_CASE --target F1,F2,... [--labels L1,L2,...] [--parameters P1,P2,...] [-o DIR]`:
 // fits the model's stiffness zones and root springs to target natural frequencies (core/case/calibrate_job.hpp;
 // docs/structure.md, "Calibration"), a line per accepted step, and writes the calibrated model and the fit's
 // tables into DIR. Exit 0 when the fit converged, 3 when it did not (its best point written), 2 for bad input
@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <string>
 
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/option_values.hpp"
+#include "app/output_dir.hpp"
+#include "core/case/modes_job.hpp"
 #include "core/case/calibrate_job.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/stop_request.hpp"
@@ -18,7 +21,8 @@ namespace flapsim::app {
 namespace {
 
 struct CalibrateArgs {
-  std::string input, out_dir = "flapsim-out", targets, labels, parameters, skin, dofs;
+  std::string input, targets, labels, parameters, skin, dofs;
+  std::filesystem::path out_dir;  // default: out/<name of the input>_calibrated
   std::string factor_bounds = "10,3000", spring_bounds = "1e-5,1";
   int max_iterations = CalibrationSettings{}.max_iterations;
   bool quiet = false;
@@ -27,7 +31,9 @@ struct CalibrateArgs {
 int calibrate(const CalibrateArgs& args) {
   CalibrateJob job;
   job.input = args.input;
-  job.output_dir = args.out_dir;
+  ModesJob named;  // the name `flapsim modes` gives the input
+  named.input = args.input;
+  job.output_dir = output_dir(args.out_dir, modes_job_name(named) + "_calibrated", args.input);
   job.targets_hz = positive_numbers(args.targets, "--target");
   if (!args.labels.empty()) job.labels = comma_items(args.labels);
   if (!args.parameters.empty()) job.parameters = comma_items(args.parameters);
@@ -55,10 +61,10 @@ int calibrate(const CalibrateArgs& args) {
                 fit.history.size() - 1, fit.modal_analyses, fit.message.c_str(),
                 calibration_table(outcome.parameters, outcome.targets, fit).c_str());
   std::printf("wrote the calibrated model %s/model.toml, modes.csv, targets.csv, parameters.csv, mac.csv, history.csv\n",
-              args.out_dir.c_str());
+              job.output_dir.c_str());
   if (fit.status != CalibrationStatus::Converged) {
     std::fprintf(stderr, "flapsim: numerical error: the fit did not converge (%s: %s); its best point is in %s\n",
-                 calibration_status_name(fit.status), fit.message.c_str(), args.out_dir.c_str());
+                 calibration_status_name(fit.status), fit.message.c_str(), job.output_dir.c_str());
     return kExitNumericalError;
   }
   return kExitOk;
@@ -71,23 +77,34 @@ void register_calibrate_command(CLI::App& app, Action& action) {
       "calibrate", "Fit the stiffness zones and root springs of a wing model to target natural frequencies; "
                    "the calibrated model and the fit's tables into DIR");
   static CalibrateArgs args;
-  cmd->add_option("input", args.input, "A model.toml, a case file (its [structure] section), or 'moth'")->required();
-  cmd->add_option("--target", args.targets, "Target frequencies in Hz, lowest mode first: F1,F2,...")->required();
+  cmd->add_option("input", args.input, "A model.toml, a case file (its [structure] section), or 'moth'")
+      ->required()
+      ->type_name("MODEL|CASE");
+  cmd->add_option("--target", args.targets, "Target frequencies in Hz, lowest mode first")
+      ->required()
+      ->type_name("F1,F2,...");
   cmd->add_option("--labels", args.labels,
                   "The mode each target follows, by the uncalibrated model's labels: \"1st bending,1st torsion\" "
-                  "(an empty item: the lowest mode left)");
+                  "(an empty item: the lowest mode left)")
+      ->type_name("L1,L2,...");
   cmd->add_option("--parameters", args.parameters,
                   "What is fitted: ZONE (all its terms), ZONE.beam_bending|beam_torsion|plate_bending, root_springs; "
-                  "items joined by + share one value (default: every zone, and root_springs if the model has springs)");
-  cmd->add_option("-o,--output", args.out_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--skin", args.skin, "membrane or plate (default: the case's, else the model's)");
-  cmd->add_option("--dofs", args.dofs, "paper or full (default: the case's, else paper)");
-  cmd->add_option("--factor-bounds", args.factor_bounds, "LOWER,UPPER of every fitted factor")->capture_default_str();
+                  "items joined by + share one value (default: every zone, and root_springs if the model has springs)")
+      ->type_name("P1,P2,...");
+  add_output_option(cmd, args.out_dir, "out/<model directory>_calibrated, out/<case name>_calibrated or out/moth_calibrated");
+  cmd->add_option("--skin", args.skin, "membrane or plate (default: the case's, else the model's)")->type_name("SKIN");
+  cmd->add_option("--dofs", args.dofs, "paper or full (default: the case's, else paper)")->type_name("DOFS");
+  cmd->add_option("--factor-bounds", args.factor_bounds, "LOWER,UPPER of every fitted factor")
+      ->capture_default_str()
+      ->type_name("LOWER,UPPER");
   cmd->add_option("--spring-bounds", args.spring_bounds, "LOWER,UPPER of the root springs, N m/rad")
-      ->capture_default_str();
-  cmd->add_option("--max-iterations", args.max_iterations, "Accepted steps at most")->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  cmd->add_flag("-q,--quiet", args.quiet, "No progress lines, no table");
+      ->capture_default_str()
+      ->type_name("LOWER,UPPER");
+  cmd->add_option("--max-iterations", args.max_iterations, "Accepted steps at most")
+      ->check(integer_in(1, 10000))
+      ->capture_default_str()
+      ->type_name("N");
+  add_quiet_flag(cmd, args.quiet);
   cmd->callback([&action] { action = [] { return calibrate(args); }; });
 }
 

@@ -37,16 +37,24 @@ struct ModesResult {
 // What `job.input` asks for, with the job's overrides: the options, `model` set to the model.toml to load.
 StructureOptions modes_job_options(const ModesJob& job);
 
+// What `job.input` names, for its default output directory: "moth"; a case's name (its `name` key, else
+// the file's stem); a model.toml's directory's name (a model is its own directory of files).
+std::string modes_job_name(const ModesJob& job);
+
 // The job's model (loaded, refined, holding the skin and wing-wide factor it is analysed with) and its
 // modes; nothing written. Throws InputError for refine < 1.
 ModesResult find_modes(const ModesJob& job);
+// The same for options.model with every element edge split into `refine` (>= 1).
+ModesResult find_modes(const StructureOptions& options, int refine = 1);
 
 // Files the caller adds to the job's output directory before it is committed (`flapsim modes`: modes.png).
 using ModesExtraOutput = std::function<void(const ModesResult&, const StagedOutput&)>;
 
 // find_modes, then output_dir/modes.csv and output_dir/mode_shapes.csv (modal_output.hpp) and what
 // `extra` adds, through a StagedOutput (nothing is written unless all of it is), and with model_output the
-// model's files (core/output/wing_model_files.hpp) through another.
-ModesResult run_modes_job(const ModesJob& job, const ModesExtraOutput& extra = {});
+// model's files (core/output/wing_model_files.hpp) through another (`note`: each one's stale staging
+// directories removed).
+ModesResult run_modes_job(const ModesJob& job, const ModesExtraOutput& extra = {},
+                          const StagedOutput::Note& note = {});
 
 }  // namespace flapsim
