@@ -1,12 +1,15 @@
 // `flapsim check CASE.toml`: reads and validates a case, builds its geometry and motion, and prints what
-// it describes and what it will cost (core/case/run_cost.hpp), without running it. A bad case, or one past
-// the memory budget (--max-memory), prints its one-line error and exits 2; a slow one is warned of.
+// it describes, where `flapsim run` would write it and what it will cost (core/case/run_cost.hpp), without
+// running it; then, on stderr, the warnings the run would start with (core/case/case_warnings.hpp, a slow
+// step). A bad case, or one past the memory budget (--max-memory), prints its one-line error and exits 2.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/output_dir.hpp"
 #include "core/case/case_run.hpp"
+#include "core/case/case_warnings.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
@@ -51,6 +54,9 @@ int check(const std::string& case_file, const RunBudget& budget) {
   const auto& w = spec.wing;
   const auto& t = spec.time;
   std::printf("case      %s (%s)\n", spec.name.c_str(), spec.file.string().c_str());
+  const std::string dir = safe_file_name(spec.name);
+  std::printf("output    %s\n", dir.empty() ? "none but -o DIR: the case's name makes no directory name"
+                                             : ("out/" + dir + " (unless -o DIR)").c_str());
   const std::string shape = w.sections ? std::to_string(w.sections->sections().size()) + " sections"
                                        : std::string(name_of(kPlanformNames, w.planform));
   std::printf("planform  %s, %s, span %s m per wing, root chord %s m, area %s m^2 (all wings)%s\n", shape.c_str(),
@@ -84,7 +90,6 @@ int check(const std::string& case_file, const RunBudget& budget) {
               about_seconds(cost.first_step_s).c_str(), about_seconds(cost.last_step_s).c_str(),
               about_seconds(cost.total_s).c_str(),
               spec.coupling.condition == WingCondition::Free ? " (a free wing: per iteration)" : "");
-  if (const auto warning = slow_step_warning(spec, cost, budget)) std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
   if (const auto& st = spec.structure)
     std::printf("structure %s, %s dofs, %s skin, %d modes\n", st->model_or_moth().string().c_str(),
                 name_of(kDofSetNames, st->dofs), name_of(kSkinModelNames, st->skin_for(load_wing_model(st->model_or_moth()))),
@@ -99,6 +104,8 @@ int check(const std::string& case_file, const RunBudget& budget) {
                   c.spline.kind == SplineKind::FiniteSurface ? "finite surface" : "infinite plate", g(c.tolerance).c_str(),
                   c.max_iterations, c.stop_on_nonconvergence ? "stop if a step does not converge" : "continue past a step that does not converge");
   }
+  if (const auto warning = slow_step_warning(spec, cost, budget)) std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
+  for (const std::string& warning : case_warnings(spec)) std::fprintf(stderr, "flapsim: warning: %s\n", warning.c_str());
   return kExitOk;
 }
 
@@ -120,7 +127,7 @@ void register_check_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check", "Validate a case file and print what it describes, without running it");
   static std::string case_file;
   static RunBudget budget;
-  cmd->add_option("case", case_file, "The case file (CASE.toml)")->required();
+  cmd->add_option("case", case_file, "The case file (CASE.toml)")->required()->type_name("CASE");
   add_max_memory_option(*cmd, budget);
   cmd->callback([&action] { action = [] { return check(case_file, budget); }; });
 }

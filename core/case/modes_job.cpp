@@ -41,11 +41,23 @@ StructureOptions modes_job_options(const ModesJob& job) {
   return options;
 }
 
+std::string modes_job_name(const ModesJob& job) {
+  if (job.input == "moth") return "moth";
+  const std::filesystem::path file(job.input);
+  const toml::table root = parse_toml_file(file.string());
+  const TomlSection top(root, file.string(), "");
+  if (top.has("nodes")) return std::filesystem::absolute(file).parent_path().filename().string();
+  return top.optional_string("name").value_or(file.stem().string());
+}
+
 ModesResult find_modes(const ModesJob& job) {
   if (job.refine < 1) throw InputError("--refine: expected a whole number >= 1, got " + std::to_string(job.refine));
-  const StructureOptions options = modes_job_options(job);
+  return find_modes(modes_job_options(job), job.refine);
+}
+
+ModesResult find_modes(const StructureOptions& options, int refine) {
   WingModel wing = load_wing_model(options.model);
-  if (job.refine > 1) wing = refine_wing_model(wing, job.refine);
+  if (refine > 1) wing = refine_wing_model(wing, refine);
   // The model as analysed, so that its files (model_output) give these modes with no options.
   wing.skin = options.skin_for(wing);
   wing.out_of_plane_stiffness_factor = options.factor_for(wing);
@@ -54,10 +66,10 @@ ModesResult find_modes(const ModesJob& job) {
   return result;
 }
 
-ModesResult run_modes_job(const ModesJob& job, const ModesExtraOutput& extra) {
-  StagedOutput out(job.output_dir);
+ModesResult run_modes_job(const ModesJob& job, const ModesExtraOutput& extra, const StagedOutput::Note& note) {
+  StagedOutput out(job.output_dir, note);
   std::optional<StagedOutput> model_out;
-  if (!job.model_output.empty()) model_out.emplace(job.model_output);
+  if (!job.model_output.empty()) model_out.emplace(job.model_output, note);
   const ModesResult result = find_modes(job);
   write_modes_csv(out.file("modes.csv"), result.modes);
   write_mode_shapes_csv(out.file("mode_shapes.csv"), result.model, result.modes);
