@@ -20,15 +20,16 @@ namespace flapsim {
 namespace {
 
 // A nearly 2-D plate (span 1e4 chords, symmetric) plunging z = h0 sin(2 pi f t), h0 = c / 10, at reduced
-// frequency k = omega b / U (U = 1, c = 1, b = 1/2, so f = k / pi): the large-aspect-ratio limit of
+// frequency k = omega b / U (U = 1, c = 0.1 m, b = c / 2, so f = 10 k / pi; the span, 1000 m, is the longest
+// a case may give): the large-aspect-ratio limit of
 // ValidationUnsteady's heave, 40 steps a cycle, `cycles` cycles; summary.json's means cover the last.
 std::string plunge_case(double k, const std::string& loads, int cycles = 4) {
   return R"(
 [flow]
 speed = 1.0
 [wing]
-span = 10000.0
-chord = 1.0
+span = 1000.0
+chord = 0.1
 symmetric = true
 [lattice]
 chordwise = 12
@@ -38,8 +39,8 @@ spacing_spanwise = "cosine"
 )" + loads + R"(
 [motion]
 kind = "heave"
-frequency_hz = )" + std::to_string(k / M_PI) + R"(
-amplitude = 0.1
+frequency_hz = )" + std::to_string(10 * k / M_PI) + R"(
+amplitude = 0.01
 [wake]
 model = "prescribed"
 [time]
@@ -91,7 +92,7 @@ TEST(CaseLoads, GarrickMeanThrustFromACaseFile) {
   for (double k : {0.25, 0.5, 1.0}) {
     const RunFiles vortex = run_case(plunge_case(k, "model = \"vortex\""));
     const RunFiles pressure = run_case(plunge_case(k, ""));
-    const double qS = 0.5 * 1.225 * 1.0 * 1.0 * 10000.0;
+    const double qS = 0.5 * 1.225 * 1.0 * 1.0 * 100.0;
     const double ct = garrick_plunge_thrust(k, 0.1 / 0.5);
     const double thrust = -vortex.summary["mean"]["Fx"].get<double>() / qS;
     EXPECT_NEAR(thrust / ct, 1.0, 0.05) << "k = " << k;
@@ -119,7 +120,7 @@ TEST(CaseLoads, SuctionCsvHoldsEveryStripAndCarriesTheThrust) {
     sum[suction.integer(row, "step")] += sx;
     sum_abs[suction.integer(row, "step")] += std::abs(sx);
     EXPECT_GT(suction.number(row, "y"), 0.0);  // in each wing's own axes
-    EXPECT_LT(suction.number(row, "y"), 5000.0);
+    EXPECT_LT(suction.number(row, "y"), 500.0);
   }
   for (std::size_t row = 0; row < steps; ++row) {
     const long step = r.forces.integer(row, "step");
@@ -138,7 +139,7 @@ TEST(CaseLoads, VortexLoadsWithTheParticleWake) {
   // thrust at every step and a mean thrust over the last of 2 cycles; the pressure loads none (to round-off).
   std::string text = plunge_case(0.5, "model = \"vortex\"", 2);
   const auto edit = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
-  edit("span = 10000.0", "span = 4.0");
+  edit("span = 1000.0", "span = 0.4");
   edit("chordwise = 12\nspanwise = 6", "chordwise = 4\nspanwise = 4");
   edit("steps_per_cycle = 40", "steps_per_cycle = 16");
   edit("model = \"prescribed\"", "model = \"particles\"\nlattice_rows = 2");
@@ -148,7 +149,7 @@ TEST(CaseLoads, VortexLoadsWithTheParticleWake) {
     for (const char* column : {"Fx", "Fz", "power"}) EXPECT_TRUE(std::isfinite(r.forces.number(row, column))) << row;
   EXPECT_GT(r.summary["particle_wake"]["particles"].get<int>(), 0);
   EXPECT_EQ(r.summary["loads"]["model"], "vortex");
-  const double qS = 0.5 * 1.225 * 4.0;
+  const double qS = 0.5 * 1.225 * 0.4 * 0.1;
   EXPECT_GT(-r.summary["mean"]["Fx"].get<double>() / qS, 0.0);
   text.replace(text.find("model = \"vortex\""), 16, "");
   EXPECT_NEAR(run_case(text).summary["mean"]["Fx"].get<double>() / qS, 0.0, 1e-12);
