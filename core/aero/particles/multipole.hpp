@@ -27,10 +27,11 @@ void add_charge(Multipole& m, const double d[3], const double alpha[3], const do
 // Makes the second moments traceless; call once after the last add_charge().
 void remove_trace(Multipole& m);
 
-// The velocity and its gradient at a point, J_ij = du_i/dx_j at [3 i + j].
+// The velocity and its gradient at a point, J_ij = du_i/dx_j at [3 i + j]. No initialisers: a returned
+// aggregate that is zeroed first is a block copy, which keeps the tree's lane loop from vectorising.
 struct PointField {
-  double u[3] = {0, 0, 0};
-  double J[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  double u[3];
+  double J[9];  // set by multipole_field<true> only
 };
 
 namespace multipole_detail {

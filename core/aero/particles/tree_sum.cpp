@@ -62,6 +62,7 @@ template <bool kGradient>
       L.uy[i] += f.u[1];
       L.uz[i] += f.u[2];
       if (kGradient)
+#pragma GCC unroll 9
         for (int e = 0; e < 9; ++e) L.J[e][i] += f.J[e];
     }
   }
