@@ -103,6 +103,16 @@ template <bool kGradient, BlobRange kRange>
   }
 }
 
+// The least of a group's lane values, by halving: the vectorised reduction of `omp simd` ends in a chain
+// of scalar minima over the lanes, which was a tenth of the blob kernel's time.
+[[gnu::always_inline]] inline double lane_min(double* v) {
+#pragma GCC unroll 4
+  for (int w = G / 2; w > 0; w /= 2)
+#pragma omp simd
+    for (int i = 0; i < w; ++i) v[i] = v[i + w] < v[i] ? v[i + w] : v[i];
+  return v[0];
+}
+
 // How near the group's nearest target comes to each blob picks the work: the series near its centre only
 // for a blob some target is that close to (itself, a near neighbour), the closed forms serving every other
 // lane with the same bits; the point vortex when every target is beyond rho = 7.
@@ -113,12 +123,13 @@ template <bool kGradient>
     for (int k = t.octree.cells[c].begin; k < t.octree.cells[c].end; ++k) {
       const double px = t.x[k], py = t.y[k], pz = t.z[k], ax = t.ax[k], ay = t.ay[k], az = t.az[k];
       const BlobConstants kc = t.k[k];
-      double nearest = HUGE_VAL;
-#pragma omp simd reduction(min : nearest)
+      alignas(64) double s[G];  // rho^2 / 2 of each lane
+#pragma omp simd
       for (int i = 0; i < G; ++i) {
-        const double dx = L.x[i] - px, dy = L.y[i] - py, dz = L.z[i] - pz, s = (dx * dx + dy * dy + dz * dz) * kc.h;
-        nearest = s < nearest ? s : nearest;
+        const double dx = L.x[i] - px, dy = L.y[i] - py, dz = L.z[i] - pz;
+        s[i] = (dx * dx + dy * dy + dz * dz) * kc.h;
       }
+      const double nearest = lane_min(s);
       if (nearest < blob_detail::kSeriesEnd)
         blob_lanes<kGradient, BlobRange::near>(px, py, pz, ax, ay, az, kc, L);
       else if (nearest < kPointFrom)
