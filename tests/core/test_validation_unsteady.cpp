@@ -37,16 +37,19 @@ struct Harmonic {
   std::complex<double> CL;  // complex amplitude: CL(t) = Re(CL e^{i w t})
   double mean_thrust = 0;   // -F_x / (q S), Kutta-Joukowski (vortex) force: with leading-edge suction
   double mean_power = 0;    // power done on the air / (q S U)
+  int particles = 0;        // of the particle wake at the end
 };
 
-// A nearly 2-D wing (AR 1e4) oscillating at reduced frequency k = omega b / U (b = 1/2); the last of
-// `cycles` cycles, 40 steps each, is analysed.
-Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4) {
+// A nearly 2-D wing (AR 1e4 at the default half span) oscillating at reduced frequency k = omega b / U
+// (b = 1/2), prescribed wake (or as adjusted); the last of `cycles` cycles, 40 steps each, is analysed.
+Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4,
+                     double half_span = 5000, const Adjust& adjust = {}) {
   const int per_cycle = 40;
   const double omega = 2 * k, period = 2 * M_PI / omega;
-  AeroConfig c = symmetric_wing(Planform::rectangle(5000, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
+  AeroConfig c = symmetric_wing(Planform::rectangle(half_span, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
                                 std::move(motion), 0.0, period / per_cycle, per_cycle * cycles, WakeModel::prescribed);
   c.vortex_force = true;
+  if (adjust) adjust(c);
   AeroSolver s(c);
   Harmonic h;
   const double qS = 0.5 * c.density * s.reference_area();
@@ -60,10 +63,28 @@ Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord
     }
     s.commit();
   }
+  h.particles = s.particle_summary().particles;
   return h;
 }
 
 double phase_deg(std::complex<double> a, std::complex<double> b) { return std::arg(a / b) * 180 / M_PI; }
+
+// The particle wake for the oscillating wing at reduced frequency k, set so that the 2-D limit stays one:
+// the wake of the last cycle (40 rows, one wavelength pi c / k behind the wing, where the lift's phase is
+// set) stays a lattice, and older rows become beads one wavelength apart along the span with cores of an
+// eighth of it. A row of beads spaced h stands for its line at distances beyond h to exp(-2 pi) = 2e-3 of
+// its field, and the cores, eight times smaller than the distance to the wing, leave that field as it is.
+// At the panel spacing the particles would number 10^4 a row (docs/aero.md, "Vortex particles").
+constexpr double kParticleHalfSpan = 100;  // AR 200: with beads a wavelength apart, 100 / wavelength a row
+Adjust particle_far_wake(double k) {
+  return [k](AeroConfig& c) {
+    const double wavelength = M_PI / k;  // chords: U = c = 1, omega = 2 k
+    c.wake = WakeModel::particles;
+    c.lattice_rows = 40;
+    c.particle_spacing = wavelength;
+    c.particle_core = wavelength / 8;
+  };
+}
 
 }  // namespace
 
@@ -188,5 +209,40 @@ TEST(ValidationUnsteady, WagnerWithTheParticleWake) {
   for (int k = 32; k <= 80; k += 8) {
     const double s = 2 * k * dt;
     EXPECT_NEAR(cl[k] / (2 * M_PI * 5 * kDeg), wagner_jones(s), 0.015) << "s = " << s;
+  }
+}
+
+TEST(ValidationUnsteady, HeavingWithTheParticleWakeAgainstTheodorsenAndGarrick) {
+  // As HeavingLiftThrustAndPowerAgainstTheodorsenAndGarrick (same motion, panels and tolerances) with the
+  // wake older than one cycle particles (particle_far_wake) at AR 200, not 10^4: the prescribed wake's
+  // ratios at AR 200 are within 0.3 % of those at 10^4 (lift 0.986, 0.985, 1.000, 1.035), and the
+  // particle wake's within 0.3 % of those (docs/aero.md). The particles are the wake beyond one
+  // wavelength: 3.1 chords at k = 1, 31 chords at k = 0.1.
+  const double h0 = 0.1;
+  for (double k : {0.1, 0.25, 0.5, 1.0}) {
+    const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12, 4, kParticleHalfSpan, particle_far_wake(k));
+    const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
+    const bool low = k <= 0.25;
+    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
+    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
+    const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
+    EXPECT_NEAR(h.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
+    EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_LT(h.mean_thrust, h.mean_power);
+    EXPECT_GT(h.particles, 0) << "k = " << k;
+  }
+}
+
+TEST(ValidationUnsteady, PitchingWithTheParticleWakeAgainstTheodorsen) {
+  // As PitchingLiftAgainstTheodorsen with the particle wake of the heaving test above.
+  const double th0 = 2 * kDeg;
+  for (double k : {0.1, 0.25, 0.5, 1.0}) {
+    const Harmonic h = oscillating(k, pitch_motion(th0, k / M_PI, 0.0, 0.25), 12, 4, kParticleHalfSpan, particle_far_wake(k));
+    const std::complex<double> theory = theodorsen_lift(k, 0.0, std::complex<double>(0, -th0), -0.5);
+    const bool low = k <= 0.25;
+    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
+    EXPECT_GT(h.particles, 0) << "k = " << k;
   }
 }
