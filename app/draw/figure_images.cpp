@@ -10,9 +10,11 @@
 
 #include "app/commands.hpp"
 #include "app/figure.hpp"
+#include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/io/staged_output.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_renderer.hpp"
@@ -20,8 +22,22 @@
 #include "render/plot/plot_output.hpp"
 
 namespace flapsim::app {
-
 namespace {
+
+// The request checked before any work: options, source and where the images go.
+struct FigureJob {
+  FigureOptions options;
+  render::GlBackend backend;
+  std::filesystem::path output_dir;
+};
+
+FigureJob figure_job(const FiguresRequest& request) {
+  const Dimensions size = parse_image_size(request.size);
+  FigureSource source = figure_source(request);
+  const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");
+  std::filesystem::path dir = figures_output_dir(request, source);
+  return {parse_figure_options(request, std::move(source), size), backend, std::move(dir)};
+}
 
 // A plot's pixels, the same as `flapsim figure NAME` writes; a missing font is Unavailable.
 render::Image plot_pixels(const FigureEntry& figure, const FigureOptions& options) {
@@ -73,52 +89,60 @@ int draw_figure(const FigureRequest& request) {
     throw InputError("--format " + request.format + ": figure '" + figure.name +
                      "' is a 3-D scene, written as png only (svg and pdf: " + name_list(plots) + ")");
   }
-  const Dimensions size = parse_image_size(request.size);
-  const FigureOptions options = parse_figure_options(request.lattice, size);
-  const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");  // checked for a plot too
-  StagedOutput output(request.output_dir);
+  const FigureJob job = figure_job(request);  // the GL backend checked for a plot too
+  if (const std::string why = figure.unavailable(job.options.source); !why.empty())
+    throw InputError("figure " + figure.name + ": " + why);
+  const StopRequest stop;  // the runs a figure makes stop between steps
+  StagedOutput output(job.output_dir, print_note);
   const std::string file = figure.name + "." + plot::extension(format);
   if (figure.plot)
-    write_plot_figure(figure, options, format, output, file);
+    write_plot_figure(figure, job.options, format, output, file);
   else
-    render_scene_figure(figure, options, backend, output, file);
+    render_scene_figure(figure, job.options, job.backend, output, file);
   output.commit();
-  std::printf("%s\n", (request.output_dir / file).string().c_str());
+  std::printf("%s\n", (job.output_dir / file).string().c_str());
   return kExitOk;
 }
 
 int draw_figures(const FiguresRequest& request) {
-  const Dimensions size = parse_image_size(request.size);
-  const FigureOptions options = parse_figure_options(request.lattice, size);
-  const render::GlBackend backend = render::parse_gl_backend(request.gl, "--gl");
-  StagedOutput output(request.output_dir);
+  const FigureJob job = figure_job(request);
+  std::vector<const FigureEntry*> figures;
+  for (const FigureEntry& figure : figure_registry()) {
+    if (const std::string why = figure.unavailable(job.options.source); why.empty())
+      figures.push_back(&figure);
+    else
+      std::printf("%s: skipped: %s\n", figure.name.c_str(), why.c_str());
+  }
+  if (figures.empty()) throw InputError("figures: none of them can be drawn of " + job.options.source.spec->name);
+  const StopRequest stop;
+  StagedOutput output(job.output_dir, print_note);
   try {
-    render::OffscreenRenderer renderer(backend, size.first, size.second);
+    render::OffscreenRenderer renderer(job.backend, job.options.width_px, job.options.height_px);
     std::fprintf(stderr, "flapsim: OpenGL %s\n", renderer.context().description().c_str());
-    const auto& figures = figure_registry();
-    const render::ContactSheetLayout layout = render::contact_sheet_layout(static_cast<int>(figures.size()), size.first,
-                                                                           size.second, static_cast<int>(std::lround(22 * renderer.ui_scale())));
+    const render::ContactSheetLayout layout =
+        render::contact_sheet_layout(static_cast<int>(figures.size()), job.options.width_px, job.options.height_px,
+                                     static_cast<int>(std::lround(22 * renderer.ui_scale())));
     std::vector<render::Image> thumbnails;
     std::vector<std::string> names;
     for (std::size_t k = 0; k < figures.size(); ++k) {
       const auto start = std::chrono::steady_clock::now();
-      const FigureEntry& figure = figures[k];
+      const FigureEntry& figure = *figures[k];
       const render::Image image =
-          figure.plot ? plot_pixels(figure, options) : renderer.render(figure.scene(options));
+          figure.plot ? plot_pixels(figure, job.options) : renderer.render(figure.scene(job.options));
       const std::string file = figure.name + ".png";
       render::write_png(image, output.file(file));
       thumbnails.push_back(render::box_downscale(image, layout.factor));
       names.push_back(figure.name);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("[%zu/%zu] %s -> %s (%s)\n", k + 1, figures.size(), figure.name.c_str(),
-                  (request.output_dir / file).string().c_str(), format_duration(seconds).c_str());
+                  (job.output_dir / file).string().c_str(), format_duration(seconds).c_str());
       std::fflush(stdout);
     }
     render::Image sheet = renderer.render(render::contact_sheet_scene(layout, names));
     for (std::size_t k = 0; k < thumbnails.size(); ++k) render::paste(sheet, thumbnails[k], layout.x[k], layout.y[k]);
     render::write_png(sheet, output.file("contact_sheet.png"));
     output.commit();
-    std::printf("%s\n", (request.output_dir / "contact_sheet.png").string().c_str());
+    std::printf("%s\n", (job.output_dir / "contact_sheet.png").string().c_str());
     return kExitOk;
   } catch (const render::GlUnavailable& e) {
     throw Unavailable(e.what());
