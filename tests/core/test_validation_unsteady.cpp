@@ -42,8 +42,9 @@ struct Harmonic {
 
 // A nearly 2-D wing (AR 1e4 at the default half span) oscillating at reduced frequency k = omega b / U
 // (b = 1/2), prescribed wake (or as adjusted); the last of `cycles` cycles, 40 steps each, is analysed.
+constexpr double kNearly2dHalfSpan = 5000;  // AR 10^4
 Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4,
-                     double half_span = 5000, const Adjust& adjust = {}) {
+                     double half_span = kNearly2dHalfSpan, const Adjust& adjust = {}) {
   const int per_cycle = 40;
   const double omega = 2 * k, period = 2 * M_PI / omega;
   AeroConfig c = symmetric_wing(Planform::rectangle(half_span, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
@@ -86,6 +87,57 @@ Adjust particle_far_wake(double k) {
   };
 }
 
+constexpr double kReducedFrequencies[] = {0.1, 0.25, 0.5, 1.0};
+using WakeAt = std::function<Adjust(double k)>;  // a wake's settings at reduced frequency k; empty: prescribed
+
+// Plunge z = h0 sin(w t), h0 = c / 10 (Theodorsen's h = -z, positive down), 12 chordwise panels, at each of
+// kReducedFrequencies; returns the harmonics, in that order.
+// Lift (Theodorsen, NACA Report 496): amplitude within 2 % and phase within 1 deg for k <= 0.25 (the
+// long wake panels, U dt = 0.8 c at k = 0.1, cost about 1 %); 5 % and 2 deg up to k = 1, where the
+// apparent-mass lift converges at first order in the chordwise panel size (docs/aero.md;
+// ChordwiseConvergenceAtHighFrequency).
+// Thrust (Garrick, NACA Report 567, with leading-edge suction): C_T = pi k^2 (h0/b)^2 (F^2 + G^2). The
+// paper's pressure loads carry no suction, and a plunging flat plate's pressure force is normal to it,
+// so it makes no thrust at all; the thrust compared is the Kutta-Joukowski force on the bound segments
+// (config.vortex_force), which carries the suction: within 5 %.
+// Power input (Garrick): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts along the plate,
+// normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
+std::vector<Harmonic> heaving_against_theodorsen_and_garrick(double half_span, const WakeAt& wake = {}) {
+  const double h0 = 0.1;
+  std::vector<Harmonic> out;
+  for (double k : kReducedFrequencies) {
+    const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12, 4, half_span, wake ? wake(k) : Adjust{});
+    // z = h0 sin(w t) = Re(-i h0 e^{i w t}): h/b = i h0 / b.
+    const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
+    const bool low = k <= 0.25;
+    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
+    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
+    const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
+    EXPECT_NEAR(h.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
+    EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_LT(h.mean_thrust, h.mean_power);  // propulsive efficiency below 1
+    out.push_back(h);
+  }
+  return out;
+}
+
+// Pitch theta = 2 deg sin(w t) about the quarter chord (a = -1/2), 12 chordwise panels; lift against
+// Theodorsen with the heaving tolerances.
+std::vector<Harmonic> pitching_against_theodorsen(double half_span, const WakeAt& wake = {}) {
+  const double th0 = 2 * kDeg;
+  std::vector<Harmonic> out;
+  for (double k : kReducedFrequencies) {
+    const Harmonic h = oscillating(k, pitch_motion(th0, k / M_PI, 0.0, 0.25), 12, 4, half_span, wake ? wake(k) : Adjust{});
+    const std::complex<double> theory = theodorsen_lift(k, 0.0, std::complex<double>(0, -th0), -0.5);
+    const bool low = k <= 0.25;
+    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
+    out.push_back(h);
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(ValidationUnsteady, ImpulsiveStartFollowsWagnerIn2D) {
@@ -123,45 +175,10 @@ TEST(ValidationUnsteady, LowerAspectRatiosSettleFasterFromAHigherStart) {
 }
 
 TEST(ValidationUnsteady, HeavingLiftThrustAndPowerAgainstTheodorsenAndGarrick) {
-  // Plunge z = h0 sin(w t), h0 = c / 10 (Theodorsen's h = -z, positive down), 12 chordwise panels.
-  // Lift (Theodorsen, NACA Report 496): amplitude within 2 % and phase within 1 deg for k <= 0.25 (the
-  // long wake panels, U dt = 0.8 c at k = 0.1, cost about 1 %); 5 % and 2 deg up to k = 1, where the
-  // apparent-mass lift converges at first order in the chordwise panel size (docs/aero.md;
-  // ChordwiseConvergenceAtHighFrequency).
-  // Thrust (Garrick, NACA Report 567, with leading-edge suction): C_T = pi k^2 (h0/b)^2 (F^2 + G^2). The
-  // paper's pressure loads carry no suction, and a plunging flat plate's pressure force is normal to it,
-  // so it makes no thrust at all; the thrust compared is the Kutta-Joukowski force on the bound segments
-  // (config.vortex_force), which carries the suction: within 5 %.
-  // Power input (Garrick): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts along the plate,
-  // normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
-  const double h0 = 0.1;
-  for (double k : {0.1, 0.25, 0.5, 1.0}) {
-    const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12);
-    // z = h0 sin(w t) = Re(-i h0 e^{i w t}): h/b = i h0 / b.
-    const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
-    const bool low = k <= 0.25;
-    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
-    const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
-    EXPECT_NEAR(h.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
-    EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_LT(h.mean_thrust, h.mean_power);  // propulsive efficiency below 1
-  }
+  heaving_against_theodorsen_and_garrick(kNearly2dHalfSpan);
 }
 
-TEST(ValidationUnsteady, PitchingLiftAgainstTheodorsen) {
-  // Pitch theta = 2 deg sin(w t) about the quarter chord (a = -1/2), 12 chordwise panels; tolerances as
-  // for heave.
-  const double th0 = 2 * kDeg;
-  for (double k : {0.1, 0.25, 0.5, 1.0}) {
-    const Harmonic h = oscillating(k, pitch_motion(th0, k / M_PI, 0.0, 0.25), 12);
-    const std::complex<double> theory = theodorsen_lift(k, 0.0, std::complex<double>(0, -th0), -0.5);
-    const bool low = k <= 0.25;
-    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-  }
-}
+TEST(ValidationUnsteady, PitchingLiftAgainstTheodorsen) { pitching_against_theodorsen(kNearly2dHalfSpan); }
 
 TEST(ValidationUnsteady, ChordwiseConvergenceAtHighFrequency) {
   // k = 1 heave: the lift amplitude error against Theodorsen shrinks as the chordwise panels refine.
@@ -218,31 +235,11 @@ TEST(ValidationUnsteady, HeavingWithTheParticleWakeAgainstTheodorsenAndGarrick) 
   // ratios at AR 200 are within 0.3 % of those at 10^4 (lift 0.986, 0.985, 1.000, 1.035), and the
   // particle wake's within 0.3 % of those (docs/aero.md). The particles are the wake beyond one
   // wavelength: 3.1 chords at k = 1, 31 chords at k = 0.1.
-  const double h0 = 0.1;
-  for (double k : {0.1, 0.25, 0.5, 1.0}) {
-    const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12, 4, kParticleHalfSpan, particle_far_wake(k));
-    const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
-    const bool low = k <= 0.25;
-    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
-    const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
-    EXPECT_NEAR(h.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
-    EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_LT(h.mean_thrust, h.mean_power);
-    EXPECT_GT(h.particles, 0) << "k = " << k;
-  }
+  for (const Harmonic& h : heaving_against_theodorsen_and_garrick(kParticleHalfSpan, particle_far_wake))
+    EXPECT_GT(h.particles, 0);
 }
 
 TEST(ValidationUnsteady, PitchingWithTheParticleWakeAgainstTheodorsen) {
   // As PitchingLiftAgainstTheodorsen with the particle wake of the heaving test above.
-  const double th0 = 2 * kDeg;
-  for (double k : {0.1, 0.25, 0.5, 1.0}) {
-    const Harmonic h = oscillating(k, pitch_motion(th0, k / M_PI, 0.0, 0.25), 12, 4, kParticleHalfSpan, particle_far_wake(k));
-    const std::complex<double> theory = theodorsen_lift(k, 0.0, std::complex<double>(0, -th0), -0.5);
-    const bool low = k <= 0.25;
-    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-    EXPECT_GT(h.particles, 0) << "k = " << k;
-  }
+  for (const Harmonic& h : pitching_against_theodorsen(kParticleHalfSpan, particle_far_wake)) EXPECT_GT(h.particles, 0);
 }
