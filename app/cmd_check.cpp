@@ -77,7 +77,7 @@ int check(const std::string& case_file, const RunBudget& budget) {
   std::printf("time      dt %s s, %d steps, the last at t = %s s", g(t.dt).c_str(), t.steps, g(t_last).c_str());
   if (spec.motion.periodic()) std::printf(" (%s cycles)", g(t_last / spec.motion.period()).c_str());
   std::printf("\n");
-  const RunCost cost = estimate_run_cost(spec);
+  const RunCost cost = estimate_run_cost(spec, &model.planform);
   std::printf("cost      about %s of memory (budget %s); on one core about %s for step 0, %s for the last, %s in all%s\n",
               format_bytes(cost.memory_bytes).c_str(), format_bytes(budget.max_memory_bytes).c_str(),
               about_seconds(cost.first_step_s).c_str(), about_seconds(cost.last_step_s).c_str(),

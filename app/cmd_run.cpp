@@ -49,7 +49,8 @@ int run(const RunArgs& args) {
   CaseSpec spec = load_case(args.case_file);
   if (args.steps > 0) spec.time.steps = args.steps;
   CaseRun case_run(std::move(spec), args.budget);  // everything validated here, before any output exists
-  if (const auto warning = slow_step_warning(case_run.spec(), estimate_run_cost(case_run.spec()), args.budget))
+  const RunCost cost = estimate_run_cost(case_run.spec(), &case_run.model().planform);
+  if (const auto warning = slow_step_warning(case_run.spec(), cost, args.budget))
     std::fprintf(stderr, "flapsim: warning: %s\n", warning->c_str());
   const std::filesystem::path dir = output_dir(args.out_dir, case_run.spec().name, case_run.spec().file.string());
   const StopRequest stop;

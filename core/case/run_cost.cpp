@@ -1,6 +1,7 @@
 #include "core/case/run_cost.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/common/errors.hpp"
@@ -13,6 +14,8 @@ namespace {
 constexpr double kWakeEvaluationsPerSecond = 1.15e9;    // vectorised Biot-Savart kernel, segment-point pairs
 constexpr double kInfluenceEvaluationsPerSecond = 5e7;  // the influence matrix's segment-point pairs
 constexpr double kLuFlopsPerSecond = 8e9;               // Eigen's PartialPivLU, 2/3 n^3 flops
+constexpr double kParticleTreeRate = 1.5e6;             // the particle wake's tree sums, N log2(images N) a second
+constexpr std::uint64_t kParticleBytes = 512;           // a particle's arrays: field, rates, the step before, tree
 
 constexpr std::uint64_t kDouble = sizeof(double), kVec3 = 3 * sizeof(double);
 
@@ -24,17 +27,57 @@ bool refactorizes_every_step(const CaseSpec& spec) {
   return spec.wing.symmetric || spec.motion.angles.twist || spec.coupling.condition == WingCondition::Free;
 }
 
+// The particle wake's particle count at each step, from the wing's size (docs/performance.md, "What check
+// estimates"). Every step the wing's oldest lattice row becomes particles: its ns spanwise lines, each
+// s / ns long, and its ns + 1 streamwise sides, each about U dt long (the flapping's own speed left out),
+// become l / h particles each, at least one; they go once they are the removal distance R behind the wing,
+// R / (U dt) - lattice_rows steps after they were made. h and R as the solver's defaults (AeroSolver):
+// the median panel's shorter mid-line, about min(mean chord / nc, s / ns), and twice the distance of the
+// farthest corner from the root hinge, about 2 hypot(s, root chord).
+struct ParticleCount {
+  double per_step = 0;          // made a step
+  std::uint64_t lifetime = 0;   // steps a particle lives
+  std::uint64_t first = 0;      // the step that makes the first
+
+  double at(std::uint64_t k) const {
+    return k < first ? 0.0 : per_step * static_cast<double>(std::min(k - first + 1, lifetime));
+  }
+};
+
+ParticleCount particle_count(const CaseSpec& spec, const Planform* planform) {
+  const double s = planform ? planform->span() : spec.wing.semispan();
+  const double root_chord = planform ? planform->chord(0.0) : spec.wing.chord;
+  const double area = planform ? planform->area()
+                               : (spec.wing.planform == PlanformKind::Ellipse ? M_PI / 4 : 1.0) * s * root_chord;
+  if (!(s > 0 && root_chord > 0)) return {};  // a wing model's outline, not read yet: see the header
+  const WakeSpec& w = spec.wake;
+  const double nc = spec.lattice.n_chord, ns = spec.lattice.n_span, step_length = spec.flow.speed * spec.time.dt;
+  const double h = w.particle_spacing > 0 ? w.particle_spacing : std::min(area / s / nc, s / ns);
+  const double R = w.removal_distance > 0 ? w.removal_distance : 2 * std::hypot(s, root_chord);
+  const auto pieces = [h](double length) { return std::max(1.0, std::round(length / h)); };
+  ParticleCount c;
+  c.per_step = ns * pieces(s / ns) + (ns + 1) * pieces(step_length);  // a mirror image makes none
+  const double steps = static_cast<double>(spec.time.steps);
+  c.lifetime = static_cast<std::uint64_t>(std::max(1.0, std::min(R / step_length - w.lattice_rows, steps)));
+  c.first = static_cast<std::uint64_t>(w.lattice_rows);
+  return c;
+}
+
 }  // namespace
 
-RunCost estimate_run_cost(const CaseSpec& spec) {
+RunCost estimate_run_cost(const CaseSpec& spec, const Planform* planform) {
   const std::uint64_t nc = spec.lattice.n_chord, ns = spec.lattice.n_span, steps = spec.time.steps;
   const std::uint64_t panels = nc * ns;
   const std::uint64_t corners = (nc + 1) * (ns + 1);
   const std::uint64_t bound_segments = (nc + 1) * ns + nc * (ns + 1);
   const double images = spec.wing.symmetric ? 2.0 : 1.0;  // the mirror image doubles every evaluation
   const bool wake = spec.wake.model != WakeModel::none;
-  const bool free_wake = spec.wake.model == WakeModel::free;
-  const std::uint64_t wake_rows = wake ? steps : 0;
+  const bool particles = spec.wake.model == WakeModel::particles;
+  const bool free_wake = spec.wake.model == WakeModel::free || particles;
+  // Lattice wake rows at their most: the particle wake keeps lattice_rows (and the row shed meanwhile).
+  const std::uint64_t lattice_rows = particles ? std::min<std::uint64_t>(spec.wake.lattice_rows, steps) : steps;
+  const std::uint64_t wake_rows = wake ? std::min(steps, lattice_rows + (particles ? 1 : 0)) : 0;
+  const ParticleCount count = particles ? particle_count(spec, planform) : ParticleCount{};
 
   RunCost cost;
   // AeroSolver: the influence matrix and its LU factors, the sheet of bound and wake nodes (11 arrays), its
@@ -47,18 +90,25 @@ RunCost estimate_run_cost(const CaseSpec& spec) {
                       2 * targets * kVec3 + (12 * corners + 8 * panels) * kVec3 + 600 * steps;
   // The snapshot of the last step (wake nodes and strengths), made once a step.
   cost.memory_bytes += sheet_nodes * (kVec3 + kDouble);
+  double most_particles = 0;
+  for (std::uint64_t k = 0; k < steps; ++k) most_particles = std::max(most_particles, count.at(k));
+  cost.memory_bytes += static_cast<std::uint64_t>(most_particles) * kParticleBytes;
 
   const double n = static_cast<double>(panels);
   const double factorize = (2.0 / 3.0) * n * n * n / kLuFlopsPerSecond +
                            n * static_cast<double>(bound_segments) * images / kInfluenceEvaluationsPerSecond;
   const double bound = static_cast<double>(bound_segments);
-  const auto step_time = [&](std::uint64_t k) {  // step k: k shed rows behind the wing
-    const double rows = static_cast<double>(wake ? k : 0);
+  const auto step_time = [&](std::uint64_t k) {  // step k: k shed rows behind the wing (at most lattice_rows)
+    const double rows = static_cast<double>(wake ? std::min(k, lattice_rows) : 0);
     const double wake_segments = rows * static_cast<double>(2 * ns + 1);
     const double wake_nodes = wake ? (rows + 1) * static_cast<double>(ns + 1) : 0.0;
     double evaluations = n * wake_segments * images;                              // the wake at the control points
     if (free_wake) evaluations += wake_nodes * (wake_segments + bound) * images;  // the wake convected
-    return evaluations / kWakeEvaluationsPerSecond;
+    // The tree sums of the particle wake: its particles' velocities and gradients from themselves and their
+    // images (and the lattice), and its share at the control points, load points and lattice nodes.
+    const double N = count.at(k);
+    const double tree = N > 0 ? N * std::log2(std::max(2.0, images * N)) / kParticleTreeRate : 0.0;
+    return evaluations / kWakeEvaluationsPerSecond + tree;
   };
   const bool refactorize = refactorizes_every_step(spec);
   cost.first_step_s = factorize + step_time(0);

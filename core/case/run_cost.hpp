@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/case/case_spec.hpp"
+#include "core/geometry/planform.hpp"
 
 namespace flapsim {
 
@@ -21,8 +22,11 @@ struct RunCost {
   double total_s = 0;                 // every step (a free wing: one iteration each)
 };
 
-// 64-bit arithmetic throughout: no count a case may hold overflows it.
-RunCost estimate_run_cost(const CaseSpec& spec);
+// 64-bit arithmetic throughout: no count a case may hold overflows it. The particle wake's count needs the
+// wing's size: from `planform` (the case model's) if given, else from [wing] span and chord; a wing
+// model's outline is not read here, so without `planform` such a case's estimate leaves the particles out
+// (CaseRun's memory check before the model is built: a particle's arrays take about 0.5 KiB).
+RunCost estimate_run_cost(const CaseSpec& spec, const Planform* planform = nullptr);
 
 struct RunBudget {
   static constexpr std::uint64_t kDefaultMaxMemory = std::uint64_t{8} << 30;  // 8 GiB

@@ -1,10 +1,11 @@
 // What a case costs before it runs (core/case/run_cost.hpp): the memory estimate's closed-form terms, the
 // budget refusing a case before anything is allocated, the time warning for the 100 x 100 panels of
-// issue 16, and the sizes --max-memory takes.
+// issue 16, the particle wake's cost against its measured one, and the sizes --max-memory takes.
 #include <gtest/gtest.h>
 
 #include "core/case/case_run.hpp"
 #include "core/case/run_cost.hpp"
+#include "core/io/staged_output.hpp"
 #include "core/common/format.hpp"
 #include "test_case_files.hpp"
 
@@ -63,6 +64,25 @@ TEST(RunCost, ACasePastTheBudgetIsRefusedBeforeAnythingIsAllocated) {
   EXPECT_NE(testing::input_error([&] { CaseRun run(square_lattice(100, 10), small); }).find("more than the budget of 1 MiB"),
             std::string::npos);
   EXPECT_NO_THROW(CaseRun(square_lattice(4, 10), small));
+}
+
+TEST(RunCost, TheLongMothRunWithParticlesIsEstimatedWithinAFactorOfThree) {
+  // assets/cases/manduca_long.toml: the forced moth, 20 beats (801 steps), the particle wake. Its solver
+  // took 11.2 s on one core (docs/performance.md, "Forced moth with particles", BM_MothForcedParticles);
+  // the estimate is an order of magnitude, within a factor of 3 of it. The same case with a free lattice
+  // wake grows as steps^3: its estimate is far above.
+  constexpr double kMeasuredSeconds = 11.2;
+  const CaseSpec spec = load_case(asset_path("cases/manduca_long.toml"));
+  const CaseModel model = build_case_model(spec);
+  const RunCost cost = estimate_run_cost(spec, &model.planform);
+  EXPECT_GT(cost.total_s, kMeasuredSeconds / 3);
+  EXPECT_LT(cost.total_s, kMeasuredSeconds * 3);
+  CaseSpec free_wake = spec;
+  free_wake.wake.model = WakeModel::free;
+  EXPECT_GT(estimate_run_cost(free_wake, &model.planform).total_s, 5 * cost.total_s);
+  // Without the planform (CaseRun's memory check, before the model is read) a wing model's particles are
+  // left out: the lattice part alone.
+  EXPECT_LT(estimate_run_cost(spec).total_s, cost.total_s);
 }
 
 TEST(RunCost, ByteSizes) {
