@@ -1,6 +1,7 @@
 // Unsteady flat wings against classical 2-D theory (Wagner, Theodorsen, Garrick) in the large-aspect-ratio
 // limit, and the finite-aspect-ratio trends of Katz & Plotkin (2001), sec. 13.12, Fig. 13.22.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <complex>
@@ -86,6 +87,15 @@ Adjust particle_far_wake(double k) {
     c.particle_core = wavelength / 8;
   };
 }
+
+// One thread while it lives: the particle wake's sums give the same bits for any thread count, and on a
+// shared machine a second thread mostly waits at the tree's barriers (ctest -j2 at load 13: 145 s a test
+// on two threads, 4 s of CPU on one).
+struct OneThread {
+  const int saved = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(saved); }
+};
 
 constexpr double kReducedFrequencies[] = {0.1, 0.25, 0.5, 1.0};
 using WakeAt = std::function<Adjust(double k)>;  // a wake's settings at reduced frequency k; empty: prescribed
@@ -235,11 +245,13 @@ TEST(ValidationUnsteady, HeavingWithTheParticleWakeAgainstTheodorsenAndGarrick) 
   // ratios at AR 200 are within 0.3 % of those at 10^4 (lift 0.986, 0.985, 1.000, 1.035), and the
   // particle wake's within 0.3 % of those (docs/aero.md). The particles are the wake beyond one
   // wavelength: 3.1 chords at k = 1, 31 chords at k = 0.1.
+  const OneThread one;
   for (const Harmonic& h : heaving_against_theodorsen_and_garrick(kParticleHalfSpan, particle_far_wake))
     EXPECT_GT(h.particles, 0);
 }
 
 TEST(ValidationUnsteady, PitchingWithTheParticleWakeAgainstTheodorsen) {
   // As PitchingLiftAgainstTheodorsen with the particle wake of the heaving test above.
+  const OneThread one;
   for (const Harmonic& h : pitching_against_theodorsen(kParticleHalfSpan, particle_far_wake)) EXPECT_GT(h.particles, 0);
 }
