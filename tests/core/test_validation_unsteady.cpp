@@ -1,6 +1,7 @@
 // Unsteady flat wings against classical 2-D theory (Wagner, Theodorsen, Garrick) in the large-aspect-ratio
 // limit, and the finite-aspect-ratio trends of Katz & Plotkin (2001), sec. 13.12, Fig. 13.22.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <complex>
@@ -37,16 +38,20 @@ struct Harmonic {
   std::complex<double> CL;  // complex amplitude: CL(t) = Re(CL e^{i w t})
   double mean_thrust = 0;   // -F_x / (q S), Kutta-Joukowski (vortex) force: with leading-edge suction
   double mean_power = 0;    // power done on the air / (q S U)
+  int particles = 0;        // of the particle wake at the end
 };
 
-// A nearly 2-D wing (AR 1e4) oscillating at reduced frequency k = omega b / U (b = 1/2); the last of
-// `cycles` cycles, 40 steps each, is analysed.
-Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4) {
+// A nearly 2-D wing (AR 1e4 at the default half span) oscillating at reduced frequency k = omega b / U
+// (b = 1/2), prescribed wake (or as adjusted); the last of `cycles` cycles, 40 steps each, is analysed.
+constexpr double kNearly2dHalfSpan = 5000;  // AR 10^4
+Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord, int cycles = 4,
+                     double half_span = kNearly2dHalfSpan, const Adjust& adjust = {}) {
   const int per_cycle = 40;
   const double omega = 2 * k, period = 2 * M_PI / omega;
-  AeroConfig c = symmetric_wing(Planform::rectangle(5000, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
+  AeroConfig c = symmetric_wing(Planform::rectangle(half_span, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
                                 std::move(motion), 0.0, period / per_cycle, per_cycle * cycles, WakeModel::prescribed);
   c.vortex_force = true;
+  if (adjust) adjust(c);
   AeroSolver s(c);
   Harmonic h;
   const double qS = 0.5 * c.density * s.reference_area();
@@ -60,10 +65,88 @@ Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord
     }
     s.commit();
   }
+  h.particles = s.particle_summary().particles;
   return h;
 }
 
 double phase_deg(std::complex<double> a, std::complex<double> b) { return std::arg(a / b) * 180 / M_PI; }
+
+// The particle wake for the oscillating wing at reduced frequency k, set so that the 2-D limit stays one:
+// the wake of the last cycle (40 rows, one wavelength pi c / k behind the wing, where the lift's phase is
+// set) stays a lattice, and older rows become beads one wavelength apart along the span with cores of an
+// eighth of it. A row of beads spaced h stands for its line at distances beyond h to exp(-2 pi) = 2e-3 of
+// its field, and the cores, eight times smaller than the distance to the wing, leave that field as it is.
+// At the panel spacing the particles would number 10^4 a row (docs/aero.md, "Vortex particles").
+constexpr double kParticleHalfSpan = 100;  // AR 200: with beads a wavelength apart, 100 / wavelength a row
+Adjust particle_far_wake(double k) {
+  return [k](AeroConfig& c) {
+    const double wavelength = M_PI / k;  // chords: U = c = 1, omega = 2 k
+    c.wake = WakeModel::particles;
+    c.lattice_rows = 40;
+    c.particle_spacing = wavelength;
+    c.particle_core = wavelength / 8;
+  };
+}
+
+// One thread while it lives: the particle wake's sums give the same bits for any thread count, and on a
+// shared machine a second thread mostly waits at the tree's barriers (ctest -j2 at load 13: 145 s a test
+// on two threads, 4 s of CPU on one).
+struct OneThread {
+  const int saved = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(saved); }
+};
+
+constexpr double kReducedFrequencies[] = {0.1, 0.25, 0.5, 1.0};
+using WakeAt = std::function<Adjust(double k)>;  // a wake's settings at reduced frequency k; empty: prescribed
+
+// Plunge z = h0 sin(w t), h0 = c / 10 (Theodorsen's h = -z, positive down), 12 chordwise panels, at each of
+// kReducedFrequencies; returns the harmonics, in that order.
+// Lift (Theodorsen, NACA Report 496): amplitude within 2 % and phase within 1 deg for k <= 0.25 (the
+// long wake panels, U dt = 0.8 c at k = 0.1, cost about 1 %); 5 % and 2 deg up to k = 1, where the
+// apparent-mass lift converges at first order in the chordwise panel size (docs/aero.md;
+// ChordwiseConvergenceAtHighFrequency).
+// Thrust (Garrick, NACA Report 567, with leading-edge suction): C_T = pi k^2 (h0/b)^2 (F^2 + G^2). The
+// paper's pressure loads carry no suction, and a plunging flat plate's pressure force is normal to it,
+// so it makes no thrust at all; the thrust compared is the Kutta-Joukowski force on the bound segments
+// (config.vortex_force), which carries the suction: within 5 %.
+// Power input (Garrick): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts along the plate,
+// normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
+std::vector<Harmonic> heaving_against_theodorsen_and_garrick(double half_span, const WakeAt& wake = {}) {
+  const double h0 = 0.1;
+  std::vector<Harmonic> out;
+  for (double k : kReducedFrequencies) {
+    const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12, 4, half_span, wake ? wake(k) : Adjust{});
+    // z = h0 sin(w t) = Re(-i h0 e^{i w t}): h/b = i h0 / b.
+    const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
+    const bool low = k <= 0.25;
+    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
+    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
+    const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
+    EXPECT_NEAR(h.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
+    EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_LT(h.mean_thrust, h.mean_power);  // propulsive efficiency below 1
+    out.push_back(h);
+  }
+  return out;
+}
+
+// Pitch theta = 2 deg sin(w t) about the quarter chord (a = -1/2), 12 chordwise panels; lift against
+// Theodorsen with the heaving tolerances.
+std::vector<Harmonic> pitching_against_theodorsen(double half_span, const WakeAt& wake = {}) {
+  const double th0 = 2 * kDeg;
+  std::vector<Harmonic> out;
+  for (double k : kReducedFrequencies) {
+    const Harmonic h = oscillating(k, pitch_motion(th0, k / M_PI, 0.0, 0.25), 12, 4, half_span, wake ? wake(k) : Adjust{});
+    const std::complex<double> theory = theodorsen_lift(k, 0.0, std::complex<double>(0, -th0), -0.5);
+    const bool low = k <= 0.25;
+    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
+    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
+    out.push_back(h);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -102,45 +185,10 @@ TEST(ValidationUnsteady, LowerAspectRatiosSettleFasterFromAHigherStart) {
 }
 
 TEST(ValidationUnsteady, HeavingLiftThrustAndPowerAgainstTheodorsenAndGarrick) {
-  // Plunge z = h0 sin(w t), h0 = c / 10 (Theodorsen's h = -z, positive down), 12 chordwise panels.
-  // Lift (Theodorsen, NACA Report 496): amplitude within 2 % and phase within 1 deg for k <= 0.25 (the
-  // long wake panels, U dt = 0.8 c at k = 0.1, cost about 1 %); 5 % and 2 deg up to k = 1, where the
-  // apparent-mass lift converges at first order in the chordwise panel size (docs/aero.md;
-  // ChordwiseConvergenceAtHighFrequency).
-  // Thrust (Garrick, NACA Report 567, with leading-edge suction): C_T = pi k^2 (h0/b)^2 (F^2 + G^2). The
-  // paper's pressure loads carry no suction, and a plunging flat plate's pressure force is normal to it,
-  // so it makes no thrust at all; the thrust compared is the Kutta-Joukowski force on the bound segments
-  // (config.vortex_force), which carries the suction: within 5 %.
-  // Power input (Garrick): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts along the plate,
-  // normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
-  const double h0 = 0.1;
-  for (double k : {0.1, 0.25, 0.5, 1.0}) {
-    const Harmonic h = oscillating(k, heave_motion(h0, k / M_PI, 0.0), 12);
-    // z = h0 sin(w t) = Re(-i h0 e^{i w t}): h/b = i h0 / b.
-    const std::complex<double> theory = theodorsen_lift(k, std::complex<double>(0, h0 / 0.5), 0.0, 0.0);
-    const bool low = k <= 0.25;
-    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-    const double ct = garrick_plunge_thrust(k, h0 / 0.5);
-    const double cp = M_PI * k * k * (h0 / 0.5) * (h0 / 0.5) * theodorsen(k).real();
-    EXPECT_NEAR(h.mean_thrust / ct, 1.0, 0.05) << "k = " << k;
-    EXPECT_NEAR(h.mean_power / cp, 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_LT(h.mean_thrust, h.mean_power);  // propulsive efficiency below 1
-  }
+  heaving_against_theodorsen_and_garrick(kNearly2dHalfSpan);
 }
 
-TEST(ValidationUnsteady, PitchingLiftAgainstTheodorsen) {
-  // Pitch theta = 2 deg sin(w t) about the quarter chord (a = -1/2), 12 chordwise panels; tolerances as
-  // for heave.
-  const double th0 = 2 * kDeg;
-  for (double k : {0.1, 0.25, 0.5, 1.0}) {
-    const Harmonic h = oscillating(k, pitch_motion(th0, k / M_PI, 0.0, 0.25), 12);
-    const std::complex<double> theory = theodorsen_lift(k, 0.0, std::complex<double>(0, -th0), -0.5);
-    const bool low = k <= 0.25;
-    EXPECT_NEAR(std::abs(h.CL) / std::abs(theory), 1.0, low ? 0.02 : 0.05) << "k = " << k;
-    EXPECT_NEAR(phase_deg(h.CL, theory), 0.0, low ? 1.0 : 2.0) << "k = " << k;
-  }
-}
+TEST(ValidationUnsteady, PitchingLiftAgainstTheodorsen) { pitching_against_theodorsen(kNearly2dHalfSpan); }
 
 TEST(ValidationUnsteady, ChordwiseConvergenceAtHighFrequency) {
   // k = 1 heave: the lift amplitude error against Theodorsen shrinks as the chordwise panels refine.
@@ -189,4 +237,21 @@ TEST(ValidationUnsteady, WagnerWithTheParticleWake) {
     const double s = 2 * k * dt;
     EXPECT_NEAR(cl[k] / (2 * M_PI * 5 * kDeg), wagner_jones(s), 0.015) << "s = " << s;
   }
+}
+
+TEST(ValidationUnsteady, HeavingWithTheParticleWakeAgainstTheodorsenAndGarrick) {
+  // As HeavingLiftThrustAndPowerAgainstTheodorsenAndGarrick (same motion, panels and tolerances) with the
+  // wake older than one cycle particles (particle_far_wake) at AR 200, not 10^4: the prescribed wake's
+  // ratios at AR 200 are within 0.3 % of those at 10^4 (lift 0.986, 0.985, 1.000, 1.035), and the
+  // particle wake's within 0.3 % of those (docs/aero.md). The particles are the wake beyond one
+  // wavelength: 3.1 chords at k = 1, 31 chords at k = 0.1.
+  const OneThread one;
+  for (const Harmonic& h : heaving_against_theodorsen_and_garrick(kParticleHalfSpan, particle_far_wake))
+    EXPECT_GT(h.particles, 0);
+}
+
+TEST(ValidationUnsteady, PitchingWithTheParticleWakeAgainstTheodorsen) {
+  // As PitchingLiftAgainstTheodorsen with the particle wake of the heaving test above.
+  const OneThread one;
+  for (const Harmonic& h : pitching_against_theodorsen(kParticleHalfSpan, particle_far_wake)) EXPECT_GT(h.particles, 0);
 }
