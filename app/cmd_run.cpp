@@ -26,11 +26,13 @@ struct RunArgs {
   int steps = 0;        // 0: the case's
   bool snapshots = true;
   bool vtk = false;     // convert snapshots.bin into vtk/ after the run
+  bool vtk_ascii = false;  // ... as ASCII instead of binary (implies vtk)
   bool plot = true;     // wing_beat.png for a root-angle motion
   int fault_step = -1;
 };
 
-int run(const RunArgs& args) {
+int run(RunArgs args) {
+  args.vtk = args.vtk || args.vtk_ascii;
   if (args.vtk && !args.snapshots)
     throw InputError("--vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off");
   CaseSpec spec = load_case(args.case_file);
@@ -58,9 +60,10 @@ int run(const RunArgs& args) {
     }
   }
   if (args.vtk) {
-    write_vtk_series(out.file("snapshots.bin"), out);
+    const VtkEncoding encoding = args.vtk_ascii ? VtkEncoding::Ascii : VtkEncoding::Binary;
+    write_vtk_series(out.file("snapshots.bin"), out, encoding);
     if (!case_run.spec().wing.model.empty())
-      write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"));
+      write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"), encoding);
   }
   out.commit();
 
@@ -87,7 +90,8 @@ void register_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--steps", args.steps, "Run this many steps instead of the case's")->check(CLI::PositiveNumber);
   cmd->add_flag("!--no-snapshots", args.snapshots, "Do not write snapshots.bin");
   cmd->add_flag("!--no-plot", args.plot, "Do not draw wing_beat.png (root-angle motions)");
-  cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
+  cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one binary .vtp per step, run.pvd)");
+  cmd->add_flag("--vtk-ascii", args.vtk_ascii, "The same as --vtk with the .vtp files written as ASCII");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
   cmd->add_option("--fault-step", args.fault_step)->group("");
   cmd->callback([&action] { action = [] { return run(args); }; });

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/case/input/wing_model_file.hpp"
+#include "core/case/run_recorder.hpp"
 #include "core/case/structure_snapshot.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
@@ -44,6 +45,11 @@ CaseRun::CaseRun(CaseSpec spec) : spec_(std::move(spec)), model_(build_case_mode
   } catch (const InputError& e) {  // the solver and the coupling know their setting, not the file
     throw InputError(spec_.file.string(), 0, e.what());
   }
+}
+
+double CaseRun::dynamic_pressure() const {
+  const double u_ref = solver_->reference_speed();
+  return 0.5 * spec_.flow.density * u_ref * u_ref;
 }
 
 WingBeatRow CaseRun::wing_beat_row(const AeroSolution& s) const {
@@ -100,71 +106,39 @@ int CaseRun::run_steps(const StepCallback& on_step) {
 }
 
 RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
-  RunSummary summary;
-  summary.case_name = spec_.name;
-  summary.case_file = spec_.file;
-  summary.threads = options.threads;
-  summary.steps = spec_.time.steps;
-  summary.dt = spec_.time.dt;
-  summary.period = spec_.motion.periodic() ? spec_.motion.period() : std::numeric_limits<double>::infinity();
-  const double u_ref = solver_->reference_speed();
-  summary.dynamic_pressure = 0.5 * spec_.flow.density * u_ref * u_ref;
-  summary.reference_area = solver_->reference_area();
-  summary.axes = wind_axes(solver_->config().freestream.velocity());
-  summary.rows.reserve(spec_.time.steps);
-  if (coupler_ && spec_.motion.angles.twist)
-    summary.warnings.push_back("[coupling] wing = \"free\": the prescribed twist is not applied (the structure twists the wing)");
-  const bool flapping = spec_.motion.kind == MotionKind::RootAngles;
-  if (spec_.structure && !flapping)
-    summary.warnings.push_back("[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
-  if (spec_.motion.periodic() && spec_.time.steps * spec_.time.dt < summary.period)
-    summary.warnings.push_back("the run is shorter than one cycle: the statistics cover every step");
-
+  RunRecorder recorder(*this, options.threads);
   const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> outputs{"forces.csv"};
   ForcesCsvWriter forces(out.file("forces.csv"));
-  summary.outputs.push_back("forces.csv");
   std::optional<WingBeatCsvWriter> beat_csv;
-  if (flapping) {
+  if (spec_.motion.kind == MotionKind::RootAngles) {
     beat_csv.emplace(out.file("wing_beat.csv"));
-    summary.outputs.push_back("wing_beat.csv");
+    outputs.push_back("wing_beat.csv");
   }
-  std::vector<WingBeatRow> beat_rows;
   std::optional<SnapshotWriter> frames;
-  std::string first_nonconvergence;
   fault_step_ = options.fault_step;
   try {
     run_steps([&](const CaseStep& step) {
-      if (step.coupling && !step.coupling->converged && first_nonconvergence.empty())
-        first_nonconvergence = describe_nonconvergence(*step.coupling, step.beat.t, spec_.coupling);
+      recorder.record(step);
       forces.write(step.forces);
       if (beat_csv) beat_csv->write(step.beat);
       if (options.snapshots) {
         if (!frames) {
-          frames.emplace(out.file("snapshots.bin"),
-                         aero_frames_metadata(step.snapshot, spec_.name, spec_.time.dt, spec_.time.steps));
-          summary.outputs.push_back("snapshots.bin");
+          frames.emplace(out.file("snapshots.bin"), aero_frames_metadata(step.snapshot, spec_.name, spec_.time.dt,
+                                                                         spec_.time.steps, dynamic_pressure()));
+          outputs.push_back("snapshots.bin");
         }
         frames->write(aero_frame(step.snapshot));
       }
-      summary.rows.push_back(step.forces);
-      beat_rows.push_back(step.beat);
       if (options.on_snapshot) options.on_snapshot(step.snapshot);
       if (options.on_step) options.on_step(step.index + 1);
       return true;
     });
   } catch (const NumericalError& e) {
-    summary.status = "numerical_error";
-    summary.error = e.what();
+    recorder.record_failure(e);
   }
-  if (flapping) {
-    const std::size_t first = statistics_window_start(beat_rows.size(), summary.period, summary.dt);
-    const double work = first < beat_rows.size() ? solver_->work(beat_rows[first].t, beat_rows.back().t) : 0.0;
-    summary.wing_beat = summarize_wing_beat(beat_rows, first, work);
-    if (summary.wing_beat->nonconverged_steps > 0)
-      summary.warnings.push_back(std::to_string(summary.wing_beat->nonconverged_steps) +
-                                 " steps did not converge; the first: " + first_nonconvergence);
-  }
-  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RunSummary summary = recorder.summary(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  summary.outputs = std::move(outputs);
   summary.outputs.push_back("summary.json");
   write_summary_json(out.file("summary.json"), summary);
   return summary;

@@ -55,6 +55,7 @@ class CaseRun {
   const CaseSpec& spec() const { return spec_; }
   const CaseModel& model() const { return model_; }
   const AeroSolver& solver() const { return *solver_; }
+  double dynamic_pressure() const;  // q_ref = 0.5 rho U_ref^2 of the coefficients and Delta Cp, Pa
 
   // The run loop: every step of the case from the solver's current state, in order, until the last step
   // or until `on_step` returns false. Returns the steps committed. Throws NumericalError from the solver

@@ -86,14 +86,18 @@ WingPlacement placement_of(const std::vector<double>& v) {
 
 }  // namespace
 
-nlohmann::json aero_frames_metadata(const AeroSnapshot& first, const std::string& case_name, double dt, int steps) {
+nlohmann::json aero_frames_metadata(const AeroSnapshot& first, const std::string& case_name, double dt, int steps,
+                                    double dynamic_pressure) {
   nlohmann::json wings = nlohmann::json::array();
   for (const WingSnapshot& w : first.wings) {
     nlohmann::json j = {{"name", w.name}, {"image", w.image}, {"source", w.source}, {"n_chord", w.n_chord}, {"n_span", w.n_span}};
     if (w.structure) j["structure"] = structure_json(*w.structure);
     wings.push_back(std::move(j));
   }
-  return {{"format", "flapsim snapshots"}, {"case", case_name}, {"dt", dt}, {"steps", steps}, {"wings", wings}};
+  nlohmann::json j = {{"format", "flapsim snapshots"}, {"case", case_name}, {"dt", dt}, {"steps", steps}};
+  if (dynamic_pressure > 0) j["dynamic_pressure"] = dynamic_pressure;
+  j["wings"] = wings;
+  return j;
 }
 
 SnapshotFrame aero_frame(const AeroSnapshot& s) {

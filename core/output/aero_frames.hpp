@@ -12,9 +12,11 @@
 
 namespace flapsim {
 
-// The file header's metadata: the run and, per wing (real wings, then their mirror images), its name,
-// whether it is an image, of which wing, its panel counts and, with a structure model, its structure.
-nlohmann::json aero_frames_metadata(const AeroSnapshot& first, const std::string& case_name, double dt, int steps);
+// The file header's metadata: the run (with the dynamic pressure q_ref of Delta Cp, Pa, when given: > 0)
+// and, per wing (real wings, then their mirror images), its name, whether it is an image, of which wing,
+// its panel counts and, with a structure model, its structure.
+nlohmann::json aero_frames_metadata(const AeroSnapshot& first, const std::string& case_name, double dt, int steps,
+                                    double dynamic_pressure = 0);
 
 SnapshotFrame aero_frame(const AeroSnapshot& snapshot);
 

@@ -13,6 +13,8 @@ struct ForceRow {
   static constexpr std::size_t kColumns = 15;
   static constexpr std::array<std::string_view, kColumns> kHeader = {
       "step", "t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "L", "D", "Y", "CL", "CD", "CY", "power"};
+  static constexpr std::array<std::string_view, kColumns> kUnits = {
+      "1", "s", "N", "N", "N", "N m", "N m", "N m", "N", "N", "N", "1", "1", "1", "W"};
 
   int step = 0;
   double t = 0;       // s

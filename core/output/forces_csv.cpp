@@ -1,8 +1,10 @@
 #include "core/output/forces_csv.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "core/common/errors.hpp"
+#include "core/io/csv_number.hpp"
 
 namespace flapsim {
 
@@ -21,9 +23,10 @@ ForcesCsvWriter::~ForcesCsvWriter() {
 
 void ForcesCsvWriter::write(const ForceRow& row) {
   const auto v = row.columns();
-  std::fprintf(out_, "%d", row.step);
-  for (std::size_t c = 1; c < v.size(); ++c) std::fprintf(out_, ",%.10g", v[c]);
-  std::fputc('\n', out_);
+  std::string line = std::to_string(row.step);
+  for (std::size_t c = 1; c < v.size(); ++c) line += "," + csv_float(v[c]);
+  line += '\n';
+  std::fputs(line.c_str(), out_);
   if (std::fflush(out_) != 0 || std::ferror(out_)) throw std::runtime_error(file_.string() + ": cannot write");
 }
 

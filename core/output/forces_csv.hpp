@@ -17,7 +17,7 @@ class ForcesCsvWriter {
   ForcesCsvWriter(const ForcesCsvWriter&) = delete;
   ForcesCsvWriter& operator=(const ForcesCsvWriter&) = delete;
 
-  // Numbers with 10 significant digits ("%.10g"): the same inputs give the same bytes.
+  // step an integer, every other column a float in its shortest exact form (core/io/csv_number.hpp).
   void write(const ForceRow& row);
 
  private:

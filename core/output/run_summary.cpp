@@ -13,6 +13,17 @@ std::size_t statistics_window_start(std::size_t rows, double period, double dt) 
   return rows > per_cycle ? rows - per_cycle : 0;
 }
 
+nlohmann::ordered_json summary_units() {
+  nlohmann::ordered_json u = {{"wall_time_s", "s"},     {"dt", "s"},
+                              {"period", "s"},          {"speed", "m/s"},
+                              {"frequency", "Hz"},      {"reduced_frequency", "1 (pi frequency mean_chord / speed)"},
+                              {"dynamic_pressure", "Pa"}, {"area", "m^2"},
+                              {"mean_chord", "m"}};
+  for (std::size_t c = 2; c < ForceRow::kColumns; ++c) u[std::string(ForceRow::kHeader[c])] = ForceRow::kUnits[c];
+  for (const auto& [field, unit] : wing_beat_units()) u[field] = unit;
+  return u;
+}
+
 nlohmann::ordered_json summary_json(const RunSummary& run) {
   using json = nlohmann::ordered_json;
   json j;
@@ -26,9 +37,14 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   j["steps_completed"] = run.rows.size();
   j["dt"] = run.dt;
   j["period"] = std::isfinite(run.period) ? json(run.period) : json(nullptr);
+  const auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  j["speed"] = run.speed;
+  j["frequency"] = optional(run.frequency_hz);
+  j["reduced_frequency"] = optional(run.reduced_frequency);
   const auto axis = [](const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); };  // no -0
   j["reference"] = {{"dynamic_pressure", run.dynamic_pressure},
                     {"area", run.reference_area},
+                    {"mean_chord", run.mean_chord},
                     {"moment_point", "the origin of {i}: the root hinge"},
                     {"lift_axis", axis(run.axes.lift)},
                     {"drag_axis", axis(run.axes.drag)},
@@ -59,6 +75,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   j["rms"] = rms;
   if (run.wing_beat) j["wing_beat"] = wing_beat_json(*run.wing_beat);
   j["outputs"] = run.outputs;
+  j["units"] = summary_units();
   return j;
 }
 

@@ -26,6 +26,10 @@ struct RunSummary {
   int steps = 0;          // asked for
   double dt = 0;          // s
   double period = 0;      // s of the motion; infinity for a fixed wing
+  double speed = 0;       // U of [flow], m/s
+  std::optional<double> frequency_hz;       // f of the motion; none for a fixed wing
+  std::optional<double> reduced_frequency;  // k = pi f c / U, c = mean_chord; none for a fixed wing
+  double mean_chord = 0;                    // c = area / span of one wing, m
   double dynamic_pressure = 0;  // q_ref = 0.5 rho U_ref^2 of the coefficients, Pa
   double reference_area = 0;    // S, planform area of all wings, m^2
   WindAxes axes;                // of the freestream
@@ -39,6 +43,8 @@ struct RunSummary {
 // last row when the motion has no period.
 std::size_t statistics_window_start(std::size_t rows, double period, double dt);
 
+// The "units" block: the unit of every number field of the summary by name ("Fx": "N", "work": "J").
+nlohmann::ordered_json summary_units();
 nlohmann::ordered_json summary_json(const RunSummary& run);  // fields in the order docs/outputs.md shows
 void write_summary_json(const std::filesystem::path& file, const RunSummary& run);
 

@@ -4,6 +4,7 @@
 
 #include "core/aero/structure_positions.hpp"
 #include "core/common/errors.hpp"
+#include "core/geometry/lattice.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/snapshot_file.hpp"
 
@@ -29,9 +30,11 @@ std::string step_number(int step) {
 
 }  // namespace
 
-PolyData wing_surfaces(const AeroSnapshot& snapshot) {
+PolyData wing_surfaces(const AeroSnapshot& snapshot, std::optional<double> dynamic_pressure) {
   PolyData data;
+  data.time = snapshot.time;
   VtpArray delta_cp{"delta_cp"}, circulation{"circulation"}, wing{"wing", 1, true}, deflection{"deflection"};
+  VtpArray delta_p{"delta_p"}, area{"area"}, normal{"normal", 3}, force{"force", 3};
   bool flexible = false;
   for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
     const WingSnapshot& w = snapshot.wings[k];
@@ -45,14 +48,30 @@ PolyData wing_surfaces(const AeroSnapshot& snapshot) {
       deflection.values.insert(deflection.values.end(), w.corners.size(), 0.0);  // a rigid wing
     else
       append(deflection.values, w.deflection);
+    if (!dynamic_pressure) continue;
+    Lattice panels;
+    panels.n_chord = w.n_chord, panels.n_span = w.n_span, panels.corners = w.corners;
+    update_lattice_geometry(panels);
+    const double upper = w.image ? -1.0 : 1.0;  // the reflection reverses the corners' winding
+    for (int q = 0; q < panels.panels(); ++q) {
+      const double dp = w.delta_cp[q] * *dynamic_pressure;
+      const Vec3 n = upper * panels.normals[q], f = dp * panels.areas[q] * n;
+      delta_p.values.push_back(dp);
+      area.values.push_back(panels.areas[q]);
+      normal.values.insert(normal.values.end(), {n.x(), n.y(), n.z()});
+      force.values.insert(force.values.end(), {f.x(), f.y(), f.z()});
+    }
   }
   data.cell_data = {std::move(delta_cp), std::move(circulation), std::move(wing)};
+  if (dynamic_pressure)
+    for (VtpArray* a : {&delta_p, &area, &normal, &force}) data.cell_data.push_back(std::move(*a));
   if (flexible) data.point_data = {std::move(deflection)};
   return data;
 }
 
 PolyData wake_lattices(const AeroSnapshot& snapshot) {
   PolyData data;
+  data.time = snapshot.time;
   VtpArray circulation{"circulation"}, wing{"wing", 1, true}, row{"wake_row", 1, true};
   for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
     const WingSnapshot& w = snapshot.wings[k];
@@ -94,6 +113,7 @@ PolyData structure_mesh(const WingModel& model) {
 
 PolyData wing_structures(const AeroSnapshot& snapshot) {
   PolyData data;
+  data.time = snapshot.time;
   VtpArray displacement{"displacement", 3}, wing{"wing", 1, true};
   std::vector<double> line_wing;  // VTK's cell order: every vertex, then every line
   for (std::size_t k = 0; k < snapshot.wings.size(); ++k) {
@@ -118,19 +138,21 @@ PolyData wing_structures(const AeroSnapshot& snapshot) {
   return data;
 }
 
-int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& out) {
+int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& out, VtkEncoding encoding) {
   const SnapshotReader reader(snapshots_bin);
   if (reader.frames() == 0) throw InputError(snapshots_bin.string(), 0, "holds no complete frame to export");
+  std::optional<double> dynamic_pressure;
+  if (reader.metadata().contains("dynamic_pressure")) dynamic_pressure = reader.metadata()["dynamic_pressure"].get<double>();
   std::vector<PvdEntry> entries;
   for (std::size_t f = 0; f < reader.frames(); ++f) {
     const AeroSnapshot snapshot = aero_snapshot(reader.frame(f), reader.metadata());
     const std::string number = step_number(snapshot.step);
-    write_vtp(wing_surfaces(snapshot), out.file("vtk/frame_" + number + ".vtp"));
-    write_vtp(wake_lattices(snapshot), out.file("vtk/wake_" + number + ".vtp"));
+    write_vtp(wing_surfaces(snapshot, dynamic_pressure), out.file("vtk/frame_" + number + ".vtp"), encoding);
+    write_vtp(wake_lattices(snapshot), out.file("vtk/wake_" + number + ".vtp"), encoding);
     entries.push_back({snapshot.time, 0, "frame_" + number + ".vtp"});
     entries.push_back({snapshot.time, 1, "wake_" + number + ".vtp"});
     if (const PolyData veins = wing_structures(snapshot); !veins.points.empty()) {
-      write_vtp(veins, out.file("vtk/veins_" + number + ".vtp"));
+      write_vtp(veins, out.file("vtk/veins_" + number + ".vtp"), encoding);
       entries.push_back({snapshot.time, 2, "veins_" + number + ".vtp"});
     }
   }
@@ -138,9 +160,9 @@ int write_vtk_series(const std::filesystem::path& snapshots_bin, StagedOutput& o
   return static_cast<int>(reader.frames());
 }
 
-int export_run_vtk(const std::filesystem::path& run_dir) {
+int export_run_vtk(const std::filesystem::path& run_dir, VtkEncoding encoding) {
   StagedOutput out(run_dir);
-  const int frames = write_vtk_series(run_dir / "snapshots.bin", out);
+  const int frames = write_vtk_series(run_dir / "snapshots.bin", out, encoding);
   out.commit();
   return frames;
 }

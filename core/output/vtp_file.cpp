@@ -1,6 +1,9 @@
 #include "core/output/vtp_file.hpp"
 
+#include <bit>
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -9,111 +12,149 @@
 namespace flapsim {
 namespace {
 
+static_assert(std::endian::native == std::endian::little, "the appended data is written as it is in memory");
+
 template <class T>
-void put_number(std::ofstream& out, T value) {
+void put_number(std::string& out, T value) {
   char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  out.write(text, end - text);
+  out.append(text, std::to_chars(text, text + sizeof text, value).ptr);
 }
 
-// A DataArray element: values separated by spaces, a line per tuple.
-void put_array(std::ofstream& out, const VtpArray& array, std::size_t tuples) {
-  if (array.values.size() != tuples * array.components)
-    throw std::invalid_argument("vtp array '" + array.name + "' holds " + std::to_string(array.values.size()) +
-                                " values, expected " + std::to_string(tuples * array.components));
-  out << "        <DataArray type=\"" << (array.integer ? "Int32" : "Float32") << "\" Name=\"" << array.name
-      << "\" NumberOfComponents=\"" << array.components << "\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < array.values.size(); ++i) {
-    if (array.integer)
-      put_number(out, static_cast<int>(array.values[i]));
-    else
-      put_number(out, static_cast<float>(array.values[i]));
-    out << ((i + 1) % array.components == 0 ? '\n' : ' ');
+template <class T>
+constexpr const char* vtk_type() {
+  if constexpr (std::is_same_v<T, float>) return "Float32";
+  if constexpr (std::is_same_v<T, double>) return "Float64";
+  return "Int32";
+}
+
+// The XML of one file and, for the binary encoding, its AppendedData block.
+class VtkXml {
+ public:
+  explicit VtkXml(VtkEncoding encoding) : encoding_(encoding) {}
+
+  std::string xml;
+
+  // A DataArray element of `values` (T: float, double or int), `attributes` before the format.
+  template <class T, class Values>
+  void array(const std::string& indent, const std::string& attributes, const Values& values, int components) {
+    xml += indent + "<DataArray type=\"" + vtk_type<T>() + "\"" + attributes;
+    if (encoding_ == VtkEncoding::Binary) {
+      xml += " format=\"appended\" offset=\"" + std::to_string(appended_.size()) + "\"/>\n";
+      const std::uint64_t bytes = std::size(values) * sizeof(T);
+      append_raw(&bytes, sizeof bytes);
+      for (const auto v : values) {
+        const T t = static_cast<T>(v);
+        append_raw(&t, sizeof t);
+      }
+      return;
+    }
+    xml += " format=\"ascii\">\n";
+    std::size_t n = 0;
+    for (const auto v : values) {
+      put_number(xml, static_cast<T>(v));
+      xml += ++n % components == 0 ? '\n' : ' ';
+    }
+    xml += indent + "</DataArray>\n";
   }
-  out << "        </DataArray>\n";
-}
 
-void put_data(std::ofstream& out, const char* element, const std::vector<VtpArray>& arrays, std::size_t tuples) {
-  out << "      <" << element;
-  if (!arrays.empty()) out << " Scalars=\"" << arrays.front().name << "\"";  // ParaView colours by it first
-  out << ">\n";
-  for (const VtpArray& a : arrays) put_array(out, a, tuples);
-  out << "      </" << element << ">\n";
+  // The whole file: the XML, then (binary) the appended block.
+  std::string file_text() const {
+    std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\"";
+    if (encoding_ == VtkEncoding::Binary) text += " header_type=\"UInt64\"";
+    text += ">\n" + xml;
+    if (encoding_ == VtkEncoding::Binary) text += "  <AppendedData encoding=\"raw\">\n   _" + appended_ + "\n  </AppendedData>\n";
+    return text + "</VTKFile>\n";
+  }
+
+ private:
+  void append_raw(const void* bytes, std::size_t size) { appended_.append(static_cast<const char*>(bytes), size); }
+
+  VtkEncoding encoding_;
+  std::string appended_;
+};
+
+void put_data(VtkXml& out, const char* element, const std::vector<VtpArray>& arrays, std::size_t tuples) {
+  out.xml += std::string("      <") + element;
+  if (!arrays.empty()) out.xml += " Scalars=\"" + arrays.front().name + "\"";  // ParaView colours by it first
+  out.xml += ">\n";
+  for (const VtpArray& a : arrays) {
+    if (a.values.size() != tuples * a.components)
+      throw std::invalid_argument("vtp array '" + a.name + "' holds " + std::to_string(a.values.size()) +
+                                  " values, expected " + std::to_string(tuples * a.components));
+    const std::string attributes = " Name=\"" + a.name + "\" NumberOfComponents=\"" + std::to_string(a.components) + "\"";
+    if (a.integer)
+      out.array<int>("        ", attributes, a.values, a.components);
+    else
+      out.array<float>("        ", attributes, a.values, a.components);
+  }
+  out.xml += std::string("      </") + element + ">\n";
 }
 
 // A cell block (Verts, Lines, Polys) as its connectivity and offsets arrays.
 template <class Cells>
-void put_cells(std::ofstream& out, const char* element, const Cells& cells, std::size_t points) {
-  out << "      <" << element << ">\n        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-  std::vector<int> offsets;
-  int offset = 0;
+void put_cells(VtkXml& out, const char* element, const Cells& cells, std::size_t points) {
+  std::vector<int> connectivity, offsets;
   for (const auto& cell : cells) {
     for (const int p : cell) {
       if (p < 0 || static_cast<std::size_t>(p) >= points)
         throw std::invalid_argument("vtp cell refers to point " + std::to_string(p) + " of " + std::to_string(points));
-      put_number(out, p);
-      out << ' ';
+      connectivity.push_back(p);
     }
-    out << '\n';
-    offsets.push_back(offset += static_cast<int>(std::size(cell)));
+    offsets.push_back(static_cast<int>(connectivity.size()));
   }
-  out << "        </DataArray>\n        <DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-  for (const int o : offsets) {
-    put_number(out, o);
-    out << '\n';
-  }
-  out << "        </DataArray>\n      </" << element << ">\n";
+  out.xml += std::string("      <") + element + ">\n";
+  out.array<int>("        ", " Name=\"connectivity\"", connectivity, 1);
+  out.array<int>("        ", " Name=\"offsets\"", offsets, 1);
+  out.xml += std::string("      </") + element + ">\n";
 }
 
-void check_written(const std::ofstream& out, const std::filesystem::path& file) {
+void write_text(const std::string& text, const std::filesystem::path& file) {
+  std::ofstream out(file, std::ios::binary);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.flush();
   if (!out) throw InputError(file.string(), 0, "cannot write the file");
 }
 
 }  // namespace
 
-void write_vtp(const PolyData& data, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  check_written(out, file);
+void write_vtp(const PolyData& data, const std::filesystem::path& file, VtkEncoding encoding) {
+  VtkXml out(encoding);
   std::vector<std::array<int, 1>> verts;
   for (const int v : data.verts) verts.push_back({v});
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n  <PolyData>\n"
-      << "    <Piece NumberOfPoints=\"" << data.points.size() << "\" NumberOfVerts=\"" << verts.size()
-      << "\" NumberOfLines=\"" << data.lines.size() << "\" NumberOfStrips=\"0\" NumberOfPolys=\""
-      << data.polys.size() << "\">\n";
+  out.xml += "  <PolyData>\n";
+  if (data.time) {
+    out.xml += "    <FieldData>\n";
+    out.array<double>("      ", " Name=\"TimeValue\" NumberOfTuples=\"1\"", std::array<double, 1>{*data.time}, 1);
+    out.xml += "    </FieldData>\n";
+  }
+  out.xml += "    <Piece NumberOfPoints=\"" + std::to_string(data.points.size()) + "\" NumberOfVerts=\"" +
+             std::to_string(verts.size()) + "\" NumberOfLines=\"" + std::to_string(data.lines.size()) +
+             "\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(data.polys.size()) + "\">\n";
   put_data(out, "PointData", data.point_data, data.points.size());
   put_data(out, "CellData", data.cell_data, data.cells());
-  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec3& p : data.points) {
-    put_number(out, p.x());
-    out << ' ';
-    put_number(out, p.y());
-    out << ' ';
-    put_number(out, p.z());
-    out << '\n';
-  }
-  out << "        </DataArray>\n      </Points>\n";
+  std::vector<double> xyz;
+  xyz.reserve(3 * data.points.size());
+  for (const Vec3& p : data.points) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+  out.xml += "      <Points>\n";
+  out.array<double>("        ", " NumberOfComponents=\"3\"", xyz, 3);
+  out.xml += "      </Points>\n";
   put_cells(out, "Verts", verts, data.points.size());
   put_cells(out, "Lines", data.lines, data.points.size());
   put_cells(out, "Polys", data.polys, data.points.size());
-  out << "    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  out.flush();
-  check_written(out, file);
+  out.xml += "    </Piece>\n  </PolyData>\n";
+  write_text(out.file_text(), file);
 }
 
 void write_pvd(const std::vector<PvdEntry>& entries, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  check_written(out, file);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <Collection>\n";
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                     "  <Collection>\n";
   for (const PvdEntry& e : entries) {
-    out << "    <DataSet timestep=\"";
-    put_number(out, e.time);
-    out << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file << "\"/>\n";
+    text += "    <DataSet timestep=\"";
+    put_number(text, e.time);
+    text += "\" group=\"\" part=\"" + std::to_string(e.part) + "\" file=\"" + e.file + "\"/>\n";
   }
-  out << "  </Collection>\n</VTKFile>\n";
-  out.flush();
-  check_written(out, file);
+  text += "  </Collection>\n</VTKFile>\n";
+  write_text(text, file);
 }
 
 }  // namespace flapsim

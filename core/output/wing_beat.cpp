@@ -1,9 +1,12 @@
 #include "core/output/wing_beat.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/common/errors.hpp"
 #include "core/common/units.hpp"
+#include "core/io/csv_number.hpp"
 
 namespace flapsim {
 namespace {
@@ -36,6 +39,20 @@ StrokeMeans means(const std::vector<WingBeatRow>& rows, std::size_t first, int s
 }  // namespace
 
 double force_direction_deg(const Vec3& f) { return std::atan2(f.z(), -f.x()) * kDegPerRad; }
+
+std::array<double, WingBeatRow::kColumns> WingBeatRow::columns() const {
+  const Vec3 fi = inertial.value_or(Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return {static_cast<double>(step), t, phi * kDegPerRad, phi_rate < 0 ? 1.0 : 0.0, aero.z(), aero.x(),
+          in_plane_magnitude(aero), force_direction_deg(aero), fi.x(), fi.y(), fi.z(), tip_deflection,
+          static_cast<double>(iterations), converged ? 1.0 : 0.0};
+}
+
+const char* stroke_name(bool downstroke) { return downstroke ? "down" : "up"; }
+
+std::vector<std::pair<std::string, std::string>> wing_beat_units() {
+  return {{"vertical", "N"}, {"horizontal", "N"}, {"magnitude", "N"}, {"direction_deg", "deg"},
+          {"switching_angle_deg", "deg"}, {"peak_magnitude", "N"}, {"work", "J"}, {"peak", "N"}};
+}
 
 WingBeatSummary summarize_wing_beat(const std::vector<WingBeatRow>& rows, std::size_t first, double work) {
   WingBeatSummary s;
@@ -80,9 +97,9 @@ nlohmann::ordered_json wing_beat_json(const WingBeatSummary& s) {
 WingBeatCsvWriter::WingBeatCsvWriter(const std::filesystem::path& file) : file_(file) {
   out_ = std::fopen(file.string().c_str(), "w");
   if (!out_) throw InputError(file.string(), 0, "cannot create output file");
-  std::fputs("step,t,phi_deg,stroke,F_vertical,F_horizontal,F_magnitude,F_direction_deg,Fi_x,Fi_y,Fi_z,"
-             "tip_deflection,iterations,converged\n",
-             out_);
+  std::string header;
+  for (const std::string_view name : WingBeatRow::kHeader) header += (header.empty() ? "" : ",") + std::string(name);
+  std::fputs((header + "\n").c_str(), out_);
 }
 
 WingBeatCsvWriter::~WingBeatCsvWriter() {
@@ -90,13 +107,19 @@ WingBeatCsvWriter::~WingBeatCsvWriter() {
 }
 
 void WingBeatCsvWriter::write(const WingBeatRow& r) {
-  std::fprintf(out_, "%d,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,", r.step, r.t, r.phi * kDegPerRad,
-               r.phi_rate < 0 ? "down" : "up", r.aero.z(), r.aero.x(), in_plane_magnitude(r.aero), force_direction_deg(r.aero));
-  if (r.inertial)
-    std::fprintf(out_, "%.10g,%.10g,%.10g,", r.inertial->x(), r.inertial->y(), r.inertial->z());
-  else
-    std::fputs(",,,", out_);
-  std::fprintf(out_, "%.10g,%d,%d\n", r.tip_deflection, r.iterations, r.converged ? 1 : 0);
+  const auto v = r.columns();
+  std::string line;
+  for (std::size_t c = 0; c < v.size(); ++c) {
+    if (c > 0) line += ',';
+    if (c == WingBeatRow::kStroke)
+      line += stroke_name(v[c] == 1);
+    else if (std::find(WingBeatRow::kIntegers.begin(), WingBeatRow::kIntegers.end(), c) != WingBeatRow::kIntegers.end())
+      line += std::to_string(static_cast<long>(v[c]));
+    else if (!std::isnan(v[c]))  // NaN: the inertial force of a run without a structure, an empty field
+      line += csv_float(v[c]);
+  }
+  line += '\n';
+  std::fputs(line.c_str(), out_);
   std::fflush(out_);
   if (std::ferror(out_)) throw InputError(file_.string(), 0, "cannot write");
 }

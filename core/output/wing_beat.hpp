@@ -4,9 +4,13 @@
 // directions (the "switching pattern"). DIR/wing_beat.csv and summary.json's "wing_beat" (docs/outputs.md).
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +20,13 @@
 namespace flapsim {
 
 struct WingBeatRow {
+  static constexpr std::size_t kColumns = 14;
+  static constexpr std::array<std::string_view, kColumns> kHeader = {
+      "step",     "t",    "phi_deg", "stroke", "F_vertical",     "F_horizontal", "F_magnitude", "F_direction_deg",
+      "Fi_x",     "Fi_y", "Fi_z",    "tip_deflection", "iterations", "converged"};
+  static constexpr std::size_t kStroke = 3;                    // the column that holds a name, "down" or "up"
+  static constexpr std::array<std::size_t, 3> kIntegers = {0, 12, 13};  // step, iterations, converged
+
   int step = 0;
   double t = 0;                     // s
   double phi = 0, phi_rate = 0;     // flap angle (rad) and rate (rad/s): phi_rate < 0 is the downstroke
@@ -24,7 +35,15 @@ struct WingBeatRow {
   double tip_deflection = 0;        // largest |w| of the structural nodes, m (free wing)
   int iterations = 0;               // coupling solves made this step (free wing; 1 otherwise)
   bool converged = true;
+
+  // The columns of wing_beat.csv in header order: stroke 1 on the downstroke (phi_rate < 0), 0 on the
+  // upstroke; Fi_x, Fi_y, Fi_z NaN without a structure (empty fields in the file); converged 1 or 0.
+  std::array<double, kColumns> columns() const;
 };
+
+const char* stroke_name(bool downstroke);  // "down" or "up"
+// The unit of every number of summary.json's "wing_beat" by field name ("work": "J").
+std::vector<std::pair<std::string, std::string>> wing_beat_units();
 
 // Vertical = z_i component, horizontal = x_i (positive aft: drag); the direction of a force in the x-z
 // plane is measured from forward horizontal (-x_i, thrust) towards vertical (+z_i): 90 deg is straight up.
@@ -55,8 +74,7 @@ nlohmann::ordered_json wing_beat_json(const WingBeatSummary& s);
 
 class WingBeatCsvWriter {
  public:
-  // Header: step,t,phi_deg,stroke,F_vertical,F_horizontal,F_magnitude,F_direction_deg,
-  // Fi_x,Fi_y,Fi_z (empty without a structure),tip_deflection,iterations,converged.
+  // Header: WingBeatRow::kHeader; Fi_x,Fi_y,Fi_z empty without a structure; floats as csv_float() writes them.
   explicit WingBeatCsvWriter(const std::filesystem::path& file);
   ~WingBeatCsvWriter();
   WingBeatCsvWriter(const WingBeatCsvWriter&) = delete;

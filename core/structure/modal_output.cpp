@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/common/errors.hpp"
+#include "core/io/csv_number.hpp"
 
 namespace flapsim {
 namespace {
@@ -22,7 +23,7 @@ void write_modes_csv(const std::filesystem::path& file, const std::vector<Mode>&
   const File f = open_for_writing(file);
   std::fprintf(f.get(), "mode,frequency_hz,kind\n");
   for (std::size_t k = 0; k < modes.size(); ++k)
-    std::fprintf(f.get(), "%zu,%.9g,%s\n", k + 1, modes[k].frequency_hz, modes[k].label().c_str());
+    std::fprintf(f.get(), "%zu,%s,%s\n", k + 1, csv_float(modes[k].frequency_hz).c_str(), modes[k].label().c_str());
 }
 
 void write_mode_shapes_csv(const std::filesystem::path& file, const FeModel& model, const std::vector<Mode>& modes) {
@@ -34,8 +35,10 @@ void write_mode_shapes_csv(const std::filesystem::path& file, const FeModel& mod
     if (largest > 0) q /= largest;
     for (int n = 0; n < q.cols(); ++n) {
       const auto& node = model.wing.nodes[n];
-      std::fprintf(f.get(), "%zu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", k + 1, node.id, node.xy.x(),
-                   node.xy.y(), q(2, n), q(3, n), q(4, n), q(0, n), q(1, n), q(5, n));
+      std::string line = std::to_string(k + 1) + "," + std::to_string(node.id);
+      for (const double v : {node.xy.x(), node.xy.y(), q(2, n), q(3, n), q(4, n), q(0, n), q(1, n), q(5, n)})
+        line += "," + csv_float(v);
+      std::fprintf(f.get(), "%s\n", line.c_str());
     }
   }
 }

@@ -373,6 +373,18 @@ TEST_F(Cli, RunVtkWritesAFramePerStepWithTheRun) {
   EXPECT_FALSE(fs::exists(out / "vtk" / "structure.vtp"));  // a rectangle has no structural model
   const std::string pvd = read_all(out / "vtk" / "run.pvd");
   EXPECT_EQ(std::count(pvd.begin(), pvd.end(), '\n'), 5 + 2 * 4) << pvd;  // 5 lines of XML around 2 per step
+  EXPECT_NE(read_all(out / "vtk" / "frame_00003.vtp").find("<AppendedData encoding=\"raw\">"), std::string::npos);
+}
+
+TEST_F(Cli, RunVtkAsciiWritesTheFramesAsText) {
+  const fs::path case_file = write("tiny.toml", kTiny), out = dir() / "ascii_run";
+  const Result r = flapsim("run '" + case_file.string() + "' -q --steps 2 --vtk-ascii -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file : {"frame_00001.vtp", "wake_00001.vtp"}) {
+    const std::string vtp = read_all(out / "vtk" / file);
+    EXPECT_EQ(vtp.find("AppendedData"), std::string::npos) << file;
+    EXPECT_NE(vtp.find("format=\"ascii\""), std::string::npos) << file;
+  }
 }
 
 TEST_F(Cli, RunVtkWithoutSnapshotsExitsTwoBeforeAnyWork) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/case/case_run.hpp"
+#include "core/case/run_recorder.hpp"
 #include "tests/core/test_case_files.hpp"
 #include "tests/support/small_flap_case.hpp"
 
@@ -126,6 +127,49 @@ TEST(RunSteps, HandsOnWhatTheRunWrites) {
     EXPECT_EQ(summary.rows[k].columns(), handed[k].columns()) << "step " << k;
     EXPECT_EQ(phi[k], spec.motion.angles.phi->at(handed[k].t).value);  // the wing-beat row of the same step
   }
+}
+
+// summary.json states the flight condition: U, f and k = pi f c / U, c the mean chord (one wing's area over
+// its span: the rectangle's chord, 0.05 m), so k = pi 10 0.05 / 3; and it names every number's unit.
+TEST(RunRecorder, TheSummaryStatesTheFlightConditionAndTheUnits) {
+  const CaseSpec spec = parse_case(test_support::small_flap_case_toml(1), "/cases/flap.toml");
+  CaseRun run(spec);
+  RunRecorder recorder(run, 1);
+  run.run_steps([&](const CaseStep& s) { return recorder.record(s), true; });
+  const auto j = summary_json(recorder.summary(0.0));
+  EXPECT_EQ(j["speed"], 3.0);
+  EXPECT_EQ(j["frequency"], 10.0);
+  EXPECT_NEAR(j["reference"]["mean_chord"].get<double>(), 0.05, 1e-15);
+  EXPECT_NEAR(j["reduced_frequency"].get<double>(), M_PI * 10 * 0.05 / 3, 1e-12);
+  EXPECT_EQ(j["units"]["Fz"], "N");
+  EXPECT_EQ(j["units"]["My"], "N m");
+  EXPECT_EQ(j["units"]["CL"], "1");
+  EXPECT_EQ(j["units"]["work"], "J");
+  EXPECT_EQ(j["units"]["frequency"], "Hz");
+  for (const auto& [field, value] : j["mean"].items()) EXPECT_TRUE(j["units"].contains(field)) << field;
+
+  const auto fixed = summary_json(RunRecorder(CaseRun(spec_with("")), 1).summary(0.0));
+  EXPECT_TRUE(fixed["frequency"].is_null());
+  EXPECT_TRUE(fixed["reduced_frequency"].is_null());
+}
+
+// CaseRun::run builds its summary.json with the same recorder: but for the wall time and the files
+// written, the summary of a run in memory is the one written.
+TEST(RunRecorder, AnInMemoryRunHasTheSummaryRunWrites) {
+  const CaseSpec spec = parse_case(test_support::small_flap_case_toml(2), "/cases/flap.toml");
+  CaseRun memory(spec);
+  RunRecorder recorder(memory, 1);
+  memory.run_steps([&](const CaseStep& s) { return recorder.record(s), true; });
+  testing::ScratchDir dir;
+  StagedOutput out(dir.path() / "run");
+  CaseRun written(spec);
+  CaseRunOptions options;
+  options.snapshots = false;
+  auto expected = summary_json(written.run(out, options));
+  auto got = summary_json(recorder.summary(0.0));
+  for (auto* j : {&expected, &got}) j->erase("wall_time_s"), j->erase("outputs");
+  EXPECT_EQ(got, expected);
+  EXPECT_FALSE(got["wing_beat"].is_null());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io/csv_number.hpp"
 #include "core/output/force_row.hpp"
 #include "core/output/forces_csv.hpp"
 #include "core/output/run_summary.hpp"
@@ -53,7 +54,19 @@ TEST(ForcesCsv, HeaderIsExactAndEachRowIsOnDiskAsSoonAsWritten) {
   writer.write({1, 0.001, loads(Vec3(0.5, 0, -1.25), Vec3::Zero(), -1.25, 0.5, 0, 1.0, 0.125)});
   EXPECT_EQ(read_all(file),
             "step,t,Fx,Fy,Fz,Mx,My,Mz,L,D,Y,CL,CD,CY,power\n"
-            "1,0.001,0.5,0,-1.25,0,0,0,-1.25,0.5,0,-1.25,0.5,0,0.125\n");
+            "1,0.001,0.5,0.0,-1.25,0.0,0.0,0.0,-1.25,0.5,0.0,-1.25,0.5,0.0,0.125\n");
+}
+
+// Every float column reads as a float (pandas gives it one dtype) and back to the same double.
+TEST(CsvFloat, FloatsLookLikeFloatsAndReadBackExactly) {
+  EXPECT_EQ(csv_float(0.0), "0.0");
+  EXPECT_EQ(csv_float(-0.0), "-0.0");
+  EXPECT_EQ(csv_float(100.0), "100.0");
+  EXPECT_EQ(csv_float(0.1), "0.1");
+  EXPECT_EQ(csv_float(1e-05), "1e-05");
+  EXPECT_EQ(csv_float(-2.5e20), "-2.5e+20");
+  for (const double v : {1.0 / 3.0, 9.127e-4, 0.01474123456789012, -123456789.125, 2.2250738585072014e-308})
+    EXPECT_EQ(std::stod(csv_float(v)), v) << csv_float(v);
 }
 
 RunSummary sine_run(int rows, double period, double dt) {

@@ -3,7 +3,10 @@
 // hand-made snapshot with known values and for a small case run converted from its snapshots.bin.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <numeric>
 #include <regex>
 #include <sstream>
 
@@ -19,36 +22,80 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
+// The XML part of a file: everything before a binary file's raw AppendedData.
+std::string xml_of(const std::string& file_text) { return file_text.substr(0, file_text.find("<AppendedData")); }
+
 // The integer attribute `name` of the file's Piece element.
-int piece_count(const std::string& xml, const std::string& name) {
+int piece_count(const std::string& file_text, const std::string& name) {
+  const std::string xml = xml_of(file_text);
   std::smatch m;
   EXPECT_TRUE(std::regex_search(xml, m, std::regex("<Piece[^>]* " + name + "=\"([0-9]+)\""))) << name;
   return m.empty() ? -1 : std::stoi(m[1]);
 }
 
+// A value of type T at byte `at` of the appended data, as the file stores it (little-endian, as this machine).
+template <class T>
+T raw(const std::string& bytes, std::size_t at) {
+  T v;
+  EXPECT_LE(at + sizeof v, bytes.size());
+  std::memcpy(&v, bytes.data() + std::min(at, bytes.size() - sizeof v), sizeof v);
+  return v;
+}
+
+// The values of one DataArray element (its start tag `tag`), read as ParaView does: the text of an ASCII
+// array, or for format="appended" the UInt64 byte count at `offset` of the data after AppendedData's '_'
+// and then the values of the array's type.
+std::vector<double> array_values(const std::string& file_text, const std::string& tag, const std::string& ascii_text) {
+  std::vector<double> values;
+  if (tag.find("format=\"ascii\"") != std::string::npos) {
+    std::istringstream numbers(ascii_text);
+    for (double v; numbers >> v;) values.push_back(v);
+    return values;
+  }
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(tag, m, std::regex("format=\"appended\" offset=\"([0-9]+)\""))) << tag;
+  EXPECT_NE(file_text.find("header_type=\"UInt64\""), std::string::npos);
+  const std::string marker = "<AppendedData encoding=\"raw\">";
+  const std::size_t block = file_text.find('_', file_text.find(marker)) + 1;
+  const std::size_t at = block + std::stoull(m[1]);
+  const auto bytes = raw<std::uint64_t>(file_text, at);
+  const auto read = [&](auto type) {
+    for (std::size_t k = 0; k < bytes / sizeof type; ++k)
+      values.push_back(static_cast<double>(raw<decltype(type)>(file_text, at + 8 + k * sizeof type)));
+  };
+  if (tag.find("\"Float32\"") != std::string::npos)
+    read(float{});
+  else if (tag.find("\"Float64\"") != std::string::npos)
+    read(double{});
+  else if (tag.find("\"Int32\"") != std::string::npos)
+    read(std::int32_t{});
+  else
+    ADD_FAILURE() << "unknown type in " << tag;
+  return values;
+}
+
 // The numbers of the DataArray named `name` inside element `parent` (Points has an unnamed array: "").
-std::vector<double> data_array(const std::string& xml, const std::string& parent, const std::string& name) {
+std::vector<double> data_array(const std::string& file_text, const std::string& parent, const std::string& name) {
+  const std::string xml = xml_of(file_text);
   auto block_start = xml.find("<" + parent + ">");
   if (block_start == std::string::npos) block_start = xml.find("<" + parent + " ");  // with attributes
   const auto block_end = xml.find("</" + parent + ">");
   EXPECT_NE(block_start, std::string::npos) << parent;
   if (block_start == std::string::npos) return {};
   const std::string block = xml.substr(block_start, block_end - block_start);
-  const std::regex array(name.empty() ? "<DataArray[^>]*>([^<]*)</DataArray>"
-                                      : "<DataArray[^>]* Name=\"" + name + "\"[^>]*>([^<]*)</DataArray>");
+  // An ASCII array <DataArray ...>text</DataArray> or an appended one <DataArray .../>.
+  const std::string named = name.empty() ? "" : "[^>]* Name=\"" + name + "\"";
+  const std::regex array("(<DataArray" + named + "[^>]*?)(/>|>([^<]*)</DataArray>)");
   std::smatch m;
   EXPECT_TRUE(std::regex_search(block, m, array)) << parent << " " << name;
-  std::vector<double> values;
-  if (m.empty()) return values;
-  std::istringstream numbers(m[1].str());
-  for (double v; numbers >> v;) values.push_back(v);
-  return values;
+  if (m.empty()) return {};
+  return array_values(file_text, m[1].str(), m[3].str());
 }
 
 // A flat 2 x 3 right wing in the plane z = 0.01 (corner (i, j) at x = 0.1 i, y = 0.2 j) with a 2-row wake,
@@ -113,6 +160,65 @@ TEST(VtkExport, WingSurfacesHoldEveryPanelWithItsFields) {
   auto corner = [&](int n) { return Vec3(points[3 * n], points[3 * n + 1], points[3 * n + 2]); };
   const Vec3 normal = (corner(4) - corner(0)).cross(corner(5) - corner(0));
   EXPECT_GT(normal.z(), 0);
+}
+
+// Given the dynamic pressure, each panel's loads: flat 0.1 x 0.2 m panels (area 0.02 m^2) whose normal is
+// +z on both wings (the image's quads wind the other way, the upper side stays up), delta_p = delta_cp q
+// and the force delta_p area normal.
+TEST(VtkExport, PanelLoadsFollowFromDeltaCpAndTheCorners) {
+  testing::ScratchDir dir;
+  write_vtp(wing_surfaces(flat_pair(), 2.0), dir.path() / "wings.vtp");
+  const std::string file = read_text(dir.path() / "wings.vtp");
+  const std::vector<double> delta_p = data_array(file, "CellData", "delta_p"), area = data_array(file, "CellData", "area"),
+                            normal = data_array(file, "CellData", "normal"), force = data_array(file, "CellData", "force");
+  ASSERT_EQ(delta_p.size(), 12u);
+  ASSERT_EQ(force.size(), 36u);
+  for (int c = 0; c < 12; ++c) {
+    const double expected_dp = (c < 6 ? 1.5 : -1.5) * (c % 6) * 2.0;
+    EXPECT_FLOAT_EQ(delta_p[c], expected_dp) << c;
+    EXPECT_FLOAT_EQ(area[c], 0.02f) << c;
+    EXPECT_EQ(normal[3 * c], 0.0);
+    EXPECT_EQ(normal[3 * c + 1], 0.0);
+    EXPECT_EQ(normal[3 * c + 2], 1.0) << c;
+    EXPECT_FLOAT_EQ(force[3 * c + 2], expected_dp * 0.02) << c;
+  }
+  // Without the dynamic pressure (snapshots written before it), no loads.
+  write_vtp(wing_surfaces(flat_pair()), dir.path() / "plain.vtp");
+  EXPECT_EQ(read_text(dir.path() / "plain.vtp").find("delta_p"), std::string::npos);
+}
+
+// Binary (appended raw data) is the default; ASCII holds the same numbers as text.
+TEST(VtkExport, AsciiAndBinaryFilesHoldTheSameNumbers) {
+  testing::ScratchDir dir;
+  AeroSnapshot s = flat_pair();
+  s.wings[0].circulation[2] = 1.0 / 3.0;  // not a short decimal
+  write_vtp(wing_surfaces(s, 9.8), dir.path() / "binary.vtp");
+  write_vtp(wing_surfaces(s, 9.8), dir.path() / "ascii.vtp", VtkEncoding::Ascii);
+  const std::string binary = read_text(dir.path() / "binary.vtp"), ascii = read_text(dir.path() / "ascii.vtp");
+  EXPECT_NE(binary.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+  EXPECT_EQ(ascii.find("AppendedData"), std::string::npos);
+  EXPECT_EQ(ascii.find("format=\"appended\""), std::string::npos);
+  for (const char* name : {"delta_cp", "circulation", "wing", "delta_p", "area", "normal", "force"})
+    EXPECT_EQ(data_array(binary, "CellData", name), data_array(ascii, "CellData", name)) << name;
+  EXPECT_EQ(data_array(binary, "Points", ""), data_array(ascii, "Points", ""));
+  EXPECT_EQ(data_array(binary, "Polys", "connectivity"), data_array(ascii, "Polys", "connectivity"));
+  EXPECT_EQ(data_array(binary, "Polys", "offsets"), data_array(ascii, "Polys", "offsets"));
+  EXPECT_EQ(data_array(binary, "CellData", "circulation")[2], double(1.0f / 3.0f));  // Float32, as in the file
+}
+
+// ParaView takes a file's time from its field data TimeValue: every file of a step holds it.
+TEST(VtkExport, EveryFileOfAStepHoldsItsTime) {
+  AeroSnapshot s = flat_pair();
+  auto structure = std::make_shared<WingStructure>();
+  structure->nodes = {Vec3(0, 0, 0), Vec3(0.1, 0.2, 0)};
+  structure->veins = {{0, 1}};
+  s.wings[0].structure = structure;
+  testing::ScratchDir dir;
+  write_vtp(wing_surfaces(s), dir.path() / "wings.vtp");
+  write_vtp(wake_lattices(s), dir.path() / "wake.vtp", VtkEncoding::Ascii);
+  write_vtp(wing_structures(s), dir.path() / "veins.vtp");
+  for (const char* file : {"wings.vtp", "wake.vtp", "veins.vtp"})
+    EXPECT_EQ(data_array(read_text(dir.path() / file), "FieldData", "TimeValue"), std::vector<double>{0.25}) << file;
 }
 
 TEST(VtkExport, DeflectionIsPointDataAndZeroOnARigidWing) {
@@ -258,6 +364,17 @@ TEST(VtkExport, ARunBecomesAFramePerStepAndATimeIndex) {
   EXPECT_NE(circulation[0], 0.0);
   EXPECT_FLOAT_EQ(circulation[0], step3.wings[0].circulation[0]);
   EXPECT_FLOAT_EQ(circulation[23], step3.wings[1].circulation[11]);
+  // The panel loads add up to the step's force (Float32 in the file: to 1e-5 of its size), the areas to the
+  // planform's 2 x 0.3 m x 0.1 m; delta_p = delta_cp q with q = 0.5 rho U^2 = 0.5 x 1.225 x 4^2 = 9.8 Pa.
+  const std::vector<double> force = data_array(wings, "CellData", "force"), area = data_array(wings, "CellData", "area");
+  const std::vector<double> delta_p = data_array(wings, "CellData", "delta_p"), delta_cp = data_array(wings, "CellData", "delta_cp");
+  ASSERT_EQ(force.size(), 3u * 24);
+  Vec3 total = Vec3::Zero();
+  for (int c = 0; c < 24; ++c) total += Vec3(force[3 * c], force[3 * c + 1], force[3 * c + 2]);
+  EXPECT_LT((total - step3.totals.force_i).norm(), 1e-5 * step3.totals.force_i.norm()) << total.transpose();
+  EXPECT_NEAR(std::accumulate(area.begin(), area.end(), 0.0), 0.06, 1e-7);
+  for (int c = 0; c < 24; ++c) EXPECT_FLOAT_EQ(delta_p[c], delta_cp[c] * 9.8) << c;
+  EXPECT_NEAR(data_array(wings, "FieldData", "TimeValue").at(0), 0.006, 1e-15);
   const std::string wake = read_text(run_dir / "vtk" / "wake_00003.vtp");
   EXPECT_EQ(step3.wings[0].wake_rows, 3);
   EXPECT_EQ(piece_count(wake, "NumberOfPolys"), 2 * 3 * 4);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/case/case_run.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/snapshot_file.hpp"
@@ -80,8 +81,9 @@ TEST(WingBeat, CsvColumns) {
   std::getline(in, second);
   EXPECT_EQ(header, "step,t,phi_deg,stroke,F_vertical,F_horizontal,F_magnitude,F_direction_deg,Fi_x,Fi_y,Fi_z,"
                     "tip_deflection,iterations,converged");
-  EXPECT_EQ(first, "3,0.003,45,down,1,-1,1.414213562,45,,,,0,5,1");
-  EXPECT_EQ(second, "3,0.003,45,down,1,-1,1.414213562,45,1,2,3,0,5,0");
+  // Floats as floats (1.0, not 1), each in its shortest exact form: |(-1, 1)| = sqrt(2) = 1.4142135623730951.
+  EXPECT_EQ(first, "3,0.003,45.0,down,1.0,-1.0,1.4142135623730951,45.0,,,,0.0,5,1");
+  EXPECT_EQ(second, "3,0.003,45.0,down,1.0,-1.0,1.4142135623730951,45.0,1.0,2.0,3.0,0.0,5,0");
 }
 
 // A coarse three-beat free moth run: every step converges, the wing deflects (a few mm at most for a

@@ -1,0 +1,61 @@
+#include "core/case/run_recorder.hpp"
+
+#include <limits>
+#include <numbers>
+
+namespace flapsim {
+
+RunRecorder::RunRecorder(const CaseRun& run, int threads) : run_(run) {
+  const CaseSpec& spec = run.spec();
+  RunSummary& s = summary_;
+  s.case_name = spec.name;
+  s.case_file = spec.file;
+  s.threads = threads;
+  s.steps = spec.time.steps;
+  s.dt = spec.time.dt;
+  s.period = spec.motion.periodic() ? spec.motion.period() : std::numeric_limits<double>::infinity();
+  s.speed = spec.flow.speed;
+  s.mean_chord = run.model().planform.area() / run.model().planform.span();
+  if (spec.motion.periodic()) {
+    s.frequency_hz = spec.motion.frequency_hz;
+    s.reduced_frequency = std::numbers::pi * spec.motion.frequency_hz * s.mean_chord / spec.flow.speed;
+  }
+  s.dynamic_pressure = run.dynamic_pressure();
+  s.reference_area = run.solver().reference_area();
+  s.axes = wind_axes(run.solver().config().freestream.velocity());
+  s.rows.reserve(spec.time.steps);
+  if (spec.coupling.condition == WingCondition::Free && spec.motion.angles.twist)
+    s.warnings.push_back("[coupling] wing = \"free\": the prescribed twist is not applied (the structure twists the wing)");
+  if (spec.structure && spec.motion.kind != MotionKind::RootAngles)
+    s.warnings.push_back("[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
+  if (spec.motion.periodic() && spec.time.steps * spec.time.dt < s.period)
+    s.warnings.push_back("the run is shorter than one cycle: the statistics cover every step");
+}
+
+void RunRecorder::record(const CaseStep& step) {
+  if (step.coupling && !step.coupling->converged && first_nonconvergence_.empty())
+    first_nonconvergence_ = describe_nonconvergence(*step.coupling, step.beat.t, run_.spec().coupling);
+  summary_.rows.push_back(step.forces);
+  beat_rows_.push_back(step.beat);
+}
+
+void RunRecorder::record_failure(const NumericalError& error) {
+  summary_.status = "numerical_error";
+  summary_.error = error.what();
+}
+
+RunSummary RunRecorder::summary(double wall_time_s) const {
+  RunSummary s = summary_;
+  s.wall_time_s = wall_time_s;
+  if (run_.spec().motion.kind == MotionKind::RootAngles) {
+    const std::size_t first = statistics_window_start(beat_rows_.size(), s.period, s.dt);
+    const double work = first < beat_rows_.size() ? run_.solver().work(beat_rows_[first].t, beat_rows_.back().t) : 0.0;
+    s.wing_beat = summarize_wing_beat(beat_rows_, first, work);
+    if (s.wing_beat->nonconverged_steps > 0)
+      s.warnings.push_back(std::to_string(s.wing_beat->nonconverged_steps) +
+                           " steps did not converge; the first: " + first_nonconvergence_);
+  }
+  return s;
+}
+
+}  // namespace flapsim
