@@ -1,4 +1,6 @@
-// load_case(): the top level of a CASE.toml, one section parser per table (core/case/input/case_sections.hpp).
+// load_case(): the top level of a CASE.toml, one section parser per table (core/case/input/case_sections.hpp),
+// after the overrides (core/case/input/case_overrides.hpp) are set in it.
+#include "core/case/input/case_overrides.hpp"
 #include "core/case/input/case_sections.hpp"
 #include "core/case/input/coupling_section.hpp"
 #include "core/case/input/structure_section.hpp"
@@ -6,8 +8,9 @@
 
 namespace flapsim {
 
-CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
-  const toml::table root = parse_toml_text(text, file.string());
+CaseSpec parse_case(std::string_view text, const std::filesystem::path& file, const CaseOverrides& overrides) {
+  toml::table root = parse_toml_text(text, file.string());
+  apply_case_overrides(root, overrides, file.string());
   const TomlSection top(root, file.string(), "");
   const std::filesystem::path dir = file.parent_path();
 
@@ -38,8 +41,8 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) {
   return c;
 }
 
-CaseSpec load_case(const std::filesystem::path& case_toml) {
-  return parse_case(read_input_file(case_toml.string()), case_toml);
-}
+CaseSpec parse_case(std::string_view text, const std::filesystem::path& file) { return parse_case(text, file, {}); }
+
+CaseSpec load_case(const std::filesystem::path& case_toml) { return load_case(case_toml, {}); }
 
 }  // namespace flapsim

@@ -13,6 +13,17 @@ namespace {
 
 int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
 
+// A value set by a case override (core/case/input/case_overrides.hpp): a copy, which toml++ leaves
+// without a source, where everything parsed from a file has one.
+bool from_override(const toml::node& node) { return !node.source().path; }
+
+// The dotted key of the first value under `node` (itself if it is no table): what an override wrote.
+std::string first_leaf(const toml::node& node, std::string dotted) {
+  const toml::table* t = node.as_table();
+  if (!t || t->empty()) return dotted;
+  return first_leaf(t->begin()->second, dotted + "." + std::string(t->begin()->first.str()));
+}
+
 std::string describe(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::string: return "the string \"" + std::string(node.as_string()->get()) + "\"";
@@ -64,8 +75,13 @@ const toml::node* TomlSection::find(std::string_view key) const {
 
 bool TomlSection::has(std::string_view key) const { return find(key) != nullptr; }
 
+std::string TomlSection::dotted(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
 void TomlSection::fail(std::string_view key, const std::string& problem) const {
   const toml::node* node = table_->get(key);
+  if (node && from_override(*node)) throw InputError(file_, 0, "override " + dotted(key) + ": " + problem);
   const std::string label = path_.empty() ? std::string(key) : "[" + path_ + "] " + std::string(key);
   throw InputError(file_, node ? line_of(*node) : line(), label + ": " + problem);
 }
@@ -191,15 +207,14 @@ std::optional<TomlSection> TomlSection::optional_table(std::string_view key) con
   const toml::node* node = find(key);
   if (!node) return std::nullopt;
   if (!node->is_table()) fail(key, "expected a table, got " + describe(*node));
-  return TomlSection(*node->as_table(), file_, path_.empty() ? std::string(key) : path_ + "." + std::string(key));
+  return TomlSection(*node->as_table(), file_, dotted(key));
 }
 
 TomlSection TomlSection::table(std::string_view key) const {
   auto t = optional_table(key);
   if (!t) {
     reject_misspelling_of(key);
-    const std::string name = path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-    throw InputError(file_, 0, "[" + name + "]: missing required section");
+    throw InputError(file_, 0, "[" + dotted(key) + "]: missing required section");
   }
   return *t;
 }
@@ -217,13 +232,13 @@ void TomlSection::fail_unknown(const toml::key& key, const toml::node& node) con
     const std::size_t d = edit_distance(name, valid);
     if (d < best) best = d, nearest = valid;
   }
-  const auto dotted = [this](std::string_view k) { return path_.empty() ? std::string(k) : path_ + "." + std::string(k); };
   const bool section = node.is_table();
   std::string message = section ? "[" + dotted(name) + "]: unknown section" : "unknown key '" + std::string(name) + "'";
   if (best <= near_enough(name))
     message += section ? " (did you mean [" + dotted(nearest) + "]?)" : " (did you mean '" + std::string(nearest) + "'?)";
   else if (!asked_.empty())
     message += "; expected one of " + join(std::vector<std::string_view>(asked_.begin(), asked_.end()));
+  if (from_override(node)) throw InputError(file_, 0, "override " + first_leaf(node, dotted(name)) + ": " + message);
   if (!section && !path_.empty()) message = "[" + path_ + "] " + message;
   throw InputError(file_, static_cast<int>(key.source().begin.line), message);
 }

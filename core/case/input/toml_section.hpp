@@ -62,13 +62,16 @@ class TomlSection {
   std::optional<TomlSection> optional_table(std::string_view key) const;
   bool is_table(std::string_view key) const;
 
-  // Throws InputError "<file>:<line of key>: [<section>] <key>: <problem>".
+  // Throws InputError "<file>:<line of key>: [<section>] <key>: <problem>"; for a value a case override set
+  // (core/case/input/case_overrides.hpp), "<file>: override <section>.<key>: <problem>". So does
+  // reject_unknown_keys().
   [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
   // Throws InputError for the first key of the table that no getter or has() asked about.
   void reject_unknown_keys() const;
 
  private:
   const toml::node* find(std::string_view key) const;  // marks the key asked; nullptr if absent
+  std::string dotted(std::string_view key) const;      // "flow.speed" for key "speed" of [flow]
   void reject_misspelling_of(std::string_view key) const;  // throws for an unasked key close to `key`
   [[noreturn]] void fail_missing(std::string_view key, std::string_view expected) const;
   [[noreturn]] void fail_unknown(const toml::key& key, const toml::node& node) const;
