@@ -5,6 +5,7 @@ project(flapsim VERSION 0.1.0 LANGUAGES CXX)
 option(FLAPSIM_WITH_RENDER "Build the OpenGL renderer and the figure/render/view commands (needs OSMesa, ImGui, FFmpeg)" ON)
 option(FLAPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLAPSIM_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(FLAPSIM_WITH_PYTHON "Build the Python module (needs pybind11, NumPy and the Python headers)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo or Asan" FORCE)
@@ -22,9 +23,16 @@ set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-omit-frame-po
 set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 
-# Where the program finds its shipped data (assets/) when run from the build tree.
-set(FLAPSIM_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+# The build tree holds the core library and the data where an installed prefix does, for the data is found
+# relative to the library (core/io/shipped_data.hpp): build/lib/ and build/share/flapsim, a link to assets/.
+# The program itself stays at the top: build/flapsim.
+include(GNUInstallDirs)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(FLAPSIM_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/flapsim)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${FLAPSIM_BUILD_DATA_DIR} SYMBOLIC)
 
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # the core's Biot-Savart sums; the app, tests and benchmarks set threads
 add_subdirectory(core)
 if(FLAPSIM_WITH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
@@ -32,6 +40,10 @@ else()
   set(FLAPSIM_WITH_RENDER OFF)
 endif()
 add_subdirectory(app)
+include(cmake/install.cmake)
+if(FLAPSIM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(FLAPSIM_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,7 @@ find_package(CLI11 REQUIRED)
 file(GLOB FLAPSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM FLAPSIM_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(flapsim_app STATIC ${FLAPSIM_APP_SOURCES})
-target_link_libraries(flapsim_app PUBLIC flapsim_core CLI11::CLI11)
+target_link_libraries(flapsim_app PUBLIC flapsim_core CLI11::CLI11 PRIVATE OpenMP::OpenMP_CXX)
 
 if(FLAPSIM_WITH_RENDER)
   file(GLOB FLAPSIM_DRAWING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/draw/*.cpp

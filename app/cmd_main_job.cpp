@@ -5,7 +5,7 @@
 #include "app/commands.hpp"
 #include "app/draw/render_job.hpp"
 #include "app/figure.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 namespace flapsim::app {
 namespace {

@@ -10,6 +10,7 @@
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/csv_table.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/scene/forces_figure.hpp"
 

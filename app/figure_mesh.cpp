@@ -2,7 +2,7 @@
 #include "app/figure_scenes.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/geometry/lattice.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/scene/mesh_figure.hpp"
 

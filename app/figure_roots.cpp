@@ -1,7 +1,7 @@
 // `roots` (Fig. 4): the shipped Manduca sexta kinematics, assets/kinematics/manduca_22hz.toml.
 #include "app/figure_scenes.hpp"
 #include "core/case/input/kinematics_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/scene/roots_figure.hpp"
 
 namespace flapsim::app {

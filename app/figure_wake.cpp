@@ -6,7 +6,7 @@
 #include "core/case/case_panel.hpp"
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/scene/wake_figure.hpp"
 
 namespace flapsim::app {

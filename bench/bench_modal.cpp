@@ -5,7 +5,7 @@
 #include <map>
 
 #include "core/case/input/wing_model_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/mesh_refinement.hpp"
 #include "core/structure/modal_analysis.hpp"

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/case/case_run.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 
 namespace {

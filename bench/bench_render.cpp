@@ -18,7 +18,7 @@
 #include "core/case/case_run.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/geometry/lattice.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/output/force_row.hpp"
 #include "core/scene/force_history.hpp"

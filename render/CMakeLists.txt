@@ -20,7 +20,11 @@ set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
 
 file(GLOB FLAPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flapsim_render STATIC ${FLAPSIM_RENDER_SOURCES} ${IMGUI_OPENGL3_BACKEND})
-target_include_directories(flapsim_render PUBLIC ${PROJECT_SOURCE_DIR}
+add_library(flapsim::render ALIAS flapsim_render)
+set_target_properties(flapsim_render PROPERTIES EXPORT_NAME render)
+target_include_directories(flapsim_render
+                           PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/flapsim>
                            PRIVATE ${IMGUI_BACKENDS_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR}
                                    ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
 target_link_libraries(flapsim_render PUBLIC flapsim_core PRIVATE PkgConfig::IMGUI PkgConfig::STB PkgConfig::LIBAV

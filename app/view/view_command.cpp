@@ -16,6 +16,7 @@
 #include "app/view/view_session.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/stop_request.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "render/image_codec.hpp"
 #include "render/video_sink.hpp"

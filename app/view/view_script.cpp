@@ -6,7 +6,7 @@
 
 #include "core/case/input/toml_section.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 namespace flapsim::view {
 namespace {

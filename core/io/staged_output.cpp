@@ -1,6 +1,5 @@
 #include "core/io/staged_output.hpp"
 
-#include <cstdlib>
 #include <random>
 #include <system_error>
 
@@ -63,11 +62,6 @@ void StagedOutput::commit() {
     if (ec) throw InputError(dest.string(), 0, "cannot move output into place: " + ec.message());
   }
   committed_ = true;
-}
-
-fs::path asset_path(const std::string& relative) {
-  if (const char* root = std::getenv("FLAPSIM_ASSETS"); root && *root) return fs::path(root) / relative;
-  return fs::path(FLAPSIM_SOURCE_ASSETS) / relative;
 }
 
 }  // namespace flapsim

@@ -28,8 +28,4 @@ class StagedOutput {
   bool committed_ = false;
 };
 
-// Absolute path of a shipped asset: $FLAPSIM_ASSETS/<relative> if that variable is set, else the
-// source tree's assets/ directory the program was built from.
-std::filesystem::path asset_path(const std::string& relative);
-
 }  // namespace flapsim

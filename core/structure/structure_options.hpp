@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "core/common/enum_names.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/wing_model.hpp"
 #include "core/structure/dof_map.hpp"
 

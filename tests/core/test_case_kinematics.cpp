@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/case/input/kinematics_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 namespace flapsim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/case/case_model.hpp"
 #include "core/case/input/wing_model_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "test_case_files.hpp"
 
 namespace flapsim {

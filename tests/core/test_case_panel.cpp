@@ -4,7 +4,7 @@
 
 #include "core/case/case_panel.hpp"
 #include "core/case/case_spec.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/scene/force_history.hpp"
 
 using namespace flapsim;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/io/csv_table.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/kinematics/periodic_signal.hpp"
 
 using flapsim::asset_path;

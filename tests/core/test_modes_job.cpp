@@ -8,7 +8,7 @@
 #include "core/case/modes_job.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/csv_table.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 using namespace flapsim;
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/case/input/wing_model_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/structure/fe_mass_properties.hpp"
 #include "core/structure/fe_model.hpp"

@@ -5,7 +5,7 @@
 
 #include "core/case/input/structure_section.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 using namespace flapsim;
 

@@ -10,6 +10,7 @@
 #include "core/case/case_run.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/case/structure_snapshot.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "tests/core/test_case_files.hpp"
 #include "tests/support/coarse_moth_case.hpp"

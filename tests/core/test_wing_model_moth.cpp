@@ -11,7 +11,7 @@
 #include "core/case/input/wing_model_file.hpp"
 #include "core/geometry/lattice.hpp"
 #include "core/io/csv_table.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/model/skin_calibration.hpp"
 #include "core/model/vein_network.hpp"

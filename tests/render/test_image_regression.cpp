@@ -9,7 +9,7 @@
 #include "core/case/input/kinematics_file.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/geometry/lattice.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/scene/forces_figure.hpp"
 #include "core/scene/mesh_figure.hpp"

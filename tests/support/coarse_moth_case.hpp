@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/case/case_spec.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 namespace flapsim::test_support {
 

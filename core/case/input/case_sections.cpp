@@ -5,7 +5,7 @@
 #include "core/case/input/kinematics_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/units.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 namespace flapsim {
 namespace {

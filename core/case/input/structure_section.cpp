@@ -1,7 +1,7 @@
 #include "core/case/input/structure_section.hpp"
 
 #include "core/case/input/case_sections.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 
 namespace flapsim {
 
