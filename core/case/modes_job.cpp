@@ -4,6 +4,7 @@
 #include "core/case/input/structure_section.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/structure/modal_output.hpp"
 
@@ -36,11 +37,29 @@ StructureOptions modes_job_options(const ModesJob& job) {
   return options;
 }
 
+StructureOptions case_structure_options(const CaseSpec& spec) {
+  StructureOptions options;
+  if (spec.structure) {
+    options = *spec.structure;
+    options.model = options.model_or_moth();
+  } else if (!spec.wing.model.empty()) {
+    options.model = spec.wing.model;
+  } else {
+    throw InputError(spec.file.string(), 0, "no wing model: give [structure] model, or [wing] planform = \"moth\"");
+  }
+  return options;
+}
+
+ModesResult find_modes(const StructureOptions& options) {
+  ModesResult result{assemble_fe_model(load_wing_model(options.model), options), {}};
+  result.modes = modal_analysis(result.model, {.modes = options.modes});
+  return result;
+}
+
 ModesResult run_modes_job(const ModesJob& job) {
   const StructureOptions options = modes_job_options(job);
   StagedOutput out(job.output_dir);
-  ModesResult result{assemble_fe_model(load_wing_model(options.model), options), {}};
-  result.modes = modal_analysis(result.model, {.modes = options.modes});
+  const ModesResult result = find_modes(options);
   write_modes_csv(out.file("modes.csv"), result.modes);
   write_mode_shapes_csv(out.file("mode_shapes.csv"), result.model, result.modes);
   out.commit();
