@@ -7,8 +7,18 @@ foreach(src ${FLAPSIM_BENCHES})
     continue()  # a core-only build has no renderer to measure
   endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE flapsim_core benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE flapsim_core OpenMP::OpenMP_CXX benchmark::benchmark)
   if(FLAPSIM_WITH_RENDER AND name MATCHES "render|video")
     target_link_libraries(${name} PRIVATE flapsim_render)
   endif()
 endforeach()
+
+# bench_startup spawns the built program and the Python module.
+target_compile_definitions(bench_startup PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>"
+                                                 FLAPSIM_PEER_CASE="${FLAPSIM_BUILD_DATA_DIR}/cases/peer_flap.toml")
+add_dependencies(bench_startup flapsim)
+if(FLAPSIM_WITH_PYTHON)
+  target_compile_definitions(bench_startup PRIVATE FLAPSIM_PYTHON="${Python3_EXECUTABLE}"
+                                                   FLAPSIM_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(bench_startup flapsim_python)
+endif()
