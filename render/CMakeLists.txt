@@ -29,3 +29,6 @@ target_include_directories(flapsim_render
                                    ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
 target_link_libraries(flapsim_render PUBLIC flapsim_core PRIVATE PkgConfig::IMGUI PkgConfig::STB PkgConfig::LIBAV
                                                              ${CMAKE_DL_LIBS})
+
+# flapsim_plot: the 2-D plots with Cairo, no GL; built with the renderer because only app/draw/ draws them.
+add_subdirectory(plot)

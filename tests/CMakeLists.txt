@@ -7,6 +7,7 @@ target_link_libraries(flapsim_core_tests PRIVATE flapsim_core OpenMP::OpenMP_CXX
 gtest_discover_tests(flapsim_core_tests DISCOVERY_TIMEOUT 60)
 
 if(FLAPSIM_WITH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render)
+  add_subdirectory(plot)
   add_subdirectory(render)
   add_subdirectory(view)
 endif()
