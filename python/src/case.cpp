@@ -15,7 +15,7 @@ Case load_case(const py::object& case_or_path, const py::dict& overrides) {
     return load_case(py::cast(base.spec.file), all);
   }
   const auto file = case_or_path.cast<std::filesystem::path>();
-  return {flapsim::load_case(file, case_overrides(overrides)), overrides.attr("copy")()};
+  return {flapsim::load_case(file, case_overrides(overrides, file.string())), overrides.attr("copy")()};
 }
 
 void add_case(py::module_& m) {

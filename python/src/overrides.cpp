@@ -5,12 +5,13 @@
 namespace flapsim::python {
 namespace {
 
-toml::array toml_array(const py::handle& items, const std::string& key);
-toml::table toml_table(const py::dict& items, const std::string& key);
+// `file`: the case file, named first in every message as the case file's own rules name it.
+toml::array toml_array(const py::handle& items, const std::string& key, const std::string& file);
+toml::table toml_table(const py::dict& items, const std::string& key, const std::string& file);
 
 // The value as a node of `into` under `name` (a table) or appended (an array).
 template <class Into, class... Name>
-void put(Into& into, const py::handle& value, const std::string& key, Name&&... name) {
+void put(Into& into, const py::handle& value, const std::string& key, const std::string& file, Name&&... name) {
   const auto insert = [&](auto&& v) {
     if constexpr (sizeof...(Name) == 0)
       into.push_back(std::move(v));
@@ -26,36 +27,36 @@ void put(Into& into, const py::handle& value, const std::string& key, Name&&... 
   else if (py::isinstance<py::str>(value))
     insert(value.cast<std::string>());
   else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))
-    insert(toml_array(value, key));
+    insert(toml_array(value, key, file));
   else if (py::isinstance<py::dict>(value))
-    insert(toml_table(value.cast<py::dict>(), key));
+    insert(toml_table(value.cast<py::dict>(), key, file));
   else
-    throw InputError("override " + key + ": expected a number, string, boolean, list or dict, got a Python " +
+    throw InputError(file, 0, "override " + key + ": expected a number, string, boolean, list or dict, got a Python " +
                      std::string(py::str(value.get_type().attr("__name__"))));
 }
 
-toml::array toml_array(const py::handle& items, const std::string& key) {
+toml::array toml_array(const py::handle& items, const std::string& key, const std::string& file) {
   toml::array a;
-  for (const py::handle item : items) put(a, item, key);
+  for (const py::handle item : items) put(a, item, key, file);
   return a;
 }
 
-toml::table toml_table(const py::dict& items, const std::string& key) {
+toml::table toml_table(const py::dict& items, const std::string& key, const std::string& file) {
   toml::table t;
   for (const auto& [name, value] : items) {
     if (!py::isinstance<py::str>(name)) throw py::type_error("override " + key + ": a table's keys are strings");
-    put(t, value, key + "." + name.cast<std::string>(), name.cast<std::string>());
+    put(t, value, key + "." + name.cast<std::string>(), file, name.cast<std::string>());
   }
   return t;
 }
 
 }  // namespace
 
-CaseOverrides case_overrides(const py::dict& overrides) {
+CaseOverrides case_overrides(const py::dict& overrides, const std::string& file) {
   CaseOverrides t;
   for (const auto& [key, value] : overrides) {
     if (!py::isinstance<py::str>(key)) throw py::type_error("overrides: the keys are dotted case keys, strings such as \"flow.speed\"");
-    put(t, value, key.cast<std::string>(), key.cast<std::string>());
+    put(t, value, key.cast<std::string>(), file, key.cast<std::string>());
   }
   return t;
 }

@@ -11,8 +11,8 @@ namespace flapsim::python {
 
 namespace py = pybind11;
 
-// Throws InputError "override <key>: ..." for a value no case file could hold (None, an object), TypeError
-// for a key that is not a string.
-CaseOverrides case_overrides(const py::dict& overrides);
+// Throws InputError "<file>: override <key>: ..." for a value no case file could hold (None, an object),
+// TypeError for a key that is not a string.
+CaseOverrides case_overrides(const py::dict& overrides, const std::string& file);
 
 }  // namespace flapsim::python
