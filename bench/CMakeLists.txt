@@ -21,7 +21,7 @@ target_compile_definitions(bench_startup PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:f
                                                  FLAPSIM_PEER_CASE="${FLAPSIM_BUILD_DATA_DIR}/cases/peer_flap.toml")
 add_dependencies(bench_startup flapsim)
 if(FLAPSIM_WITH_PYTHON)
-  target_compile_definitions(bench_startup PRIVATE FLAPSIM_PYTHON="${Python3_EXECUTABLE}"
+  target_compile_definitions(bench_startup PRIVATE FLAPSIM_PYTHON="${FLAPSIM_PYTHON_EXECUTABLE}"
                                                    FLAPSIM_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
   add_dependencies(bench_startup flapsim_python)
 endif()

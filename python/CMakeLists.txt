@@ -8,6 +8,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG REQUIRED)
+set(FLAPSIM_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)  # the interpreter of tests/ and bench/
 
 file(GLOB FLAPSIM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(flapsim_python MODULE NO_EXTRAS ${FLAPSIM_PYTHON_SOURCES})  # no LTO: its serial-link warning

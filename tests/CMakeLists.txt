@@ -30,7 +30,7 @@ set_tests_properties(Layers.CheckerReportsWhatBreaksTheTable PROPERTIES
 # (tests/consumer) built against its CMake package, the Python module imported from it.
 set(install_python "")
 if(FLAPSIM_WITH_PYTHON)
-  set(install_python -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${FLAPSIM_PYTHON_INSTALL_DIR})
+  set(install_python -DPYTHON=${FLAPSIM_PYTHON_EXECUTABLE} -DPYTHON_DIR=${FLAPSIM_PYTHON_INSTALL_DIR})
 endif()
 add_test(NAME Install.AMovedPrefixRunsAShippedCaseAndBuildsAConsumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -44,6 +44,6 @@ if(FLAPSIM_WITH_PYTHON)
   add_test(NAME Python.Module
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
                    FLAPSIM_BINARY=$<TARGET_FILE:flapsim>
-                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+                   ${FLAPSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(Python.Module PROPERTIES TIMEOUT 300)
 endif()

@@ -213,7 +213,7 @@ TEST_F(Cli, RunWritesForcesSnapshotsAndSummary) {
   const auto rows = lines_of(read_all(out / "forces.csv"));
   ASSERT_EQ(rows.size(), 13u);  // the header and steps 0..11
   EXPECT_EQ(rows[0], "step,t,Fx,Fy,Fz,Mx,My,Mz,L,D,Y,CL,CD,CY,power");
-  EXPECT_EQ(rows[1].rfind("0,0,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[1].rfind("0,0.0,", 0), 0u) << rows[1];  // step an integer, t a float
   EXPECT_EQ(rows[12].rfind("11,0.171875,", 0), 0u) << rows[12];  // t = 11 / (8 Hz x 8 steps a cycle)
   for (const auto& row : rows) EXPECT_EQ(std::count(row.begin(), row.end(), ','), 14) << row;
 

@@ -55,7 +55,8 @@ std::vector<double> array_values(const std::string& file_text, const std::string
   std::vector<double> values;
   if (tag.find("format=\"ascii\"") != std::string::npos) {
     std::istringstream numbers(ascii_text);
-    for (double v; numbers >> v;) values.push_back(v);
+    const bool float32 = tag.find("\"Float32\"") != std::string::npos;  // read into a float, as ParaView stores it
+    for (double v; numbers >> v;) values.push_back(float32 ? static_cast<double>(static_cast<float>(v)) : v);
     return values;
   }
   std::smatch m;
@@ -294,7 +295,8 @@ TEST(VtkExport, WingStructuresAreDeflectedNodesAndVeins) {
   const std::vector<double> expected = {1, 0, 0, 1.1, 0.2, 0.01, 1.051, 0.4, 0.02};
   ASSERT_EQ(points.size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(points[k], expected[k], 1e-12) << k;
-  EXPECT_EQ(data_array(xml, "PointData", "displacement"), (std::vector<double>{0, 0, 0, 0, 0, 0.01, 0.001, 0, 0.02}));
+  const std::vector<float> displacement = {0, 0, 0, 0, 0, 0.01f, 0.001f, 0, 0.02f};  // Float32 in the file
+  EXPECT_EQ(data_array(xml, "PointData", "displacement"), std::vector<double>(displacement.begin(), displacement.end()));
   EXPECT_EQ(data_array(xml, "Lines", "connectivity"), (std::vector<double>{0, 1, 1, 2}));
   EXPECT_EQ(data_array(xml, "CellData", "wing"), (std::vector<double>(5, 0.0)));
 }

@@ -64,9 +64,9 @@ if(EXISTS ${WORK_DIR}/consumer/encode_image)
   expect("${image}" "PNG signature")
 endif()
 
-if(PYTHON)
+if(PYTHON)  # the script's lines apart by newlines: a semicolon would split a CMake list
   run(python ${CMAKE_COMMAND} -E env PYTHONPATH=${P}/${PYTHON_DIR} ${PYTHON} -c
-      "import flapsim; r = flapsim.run(flapsim.data_dir() + '/cases/peer_flap.toml', {'time.steps': 2}); print(flapsim.data_dir(), len(r.forces['Fz']))")
+      "import flapsim\nr = flapsim.run(flapsim.data_dir() + '/cases/peer_flap.toml', {'time.steps': 2})\nprint(flapsim.data_dir(), len(r.forces['Fz']))")
   expect("${python}" "${P}/share/flapsim 2")
 endif()
 file(REMOVE_RECURSE ${WORK_DIR})
