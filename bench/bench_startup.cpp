@@ -1,8 +1,8 @@
 // Start-up (docs/performance.md): the program and the Python module spawned as a user starts them, each
 // run to its end. `flapsim --version` is the loading alone; `flapsim check` of the peer case adds reading
 // and validating the case and building its lattice and solver; `import flapsim` in python3 against the
-// interpreter alone and with NumPy (which the module imports). Wall time per start; the child's CPU time
-// (user + system, from wait4) as the counter child_cpu_ms.
+// interpreter alone and with NumPy (which the module loads only when it makes its first array). Wall time
+// per start; the child's CPU time (user + system, from wait4) as the counter child_cpu_ms.
 // Run: build/bench/bench_startup --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
