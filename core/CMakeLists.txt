@@ -31,3 +31,8 @@ target_compile_definitions(flapsim_core PUBLIC FLAPSIM_VERSION="${PROJECT_VERSIO
 file(RELATIVE_PATH FLAPSIM_DATA_FROM_LIBDIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/flapsim)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/shipped_data.cpp PROPERTIES
   COMPILE_DEFINITIONS FLAPSIM_DATA_FROM_LIBDIR="${FLAPSIM_DATA_FROM_LIBDIR}")
+
+# The tree code's kernels select between computed values (the Gaussian's series and closed form); without
+# trapping math GCC may compute both and blend, which is what vectorises them. No result changes: only the
+# floating-point exception flags could, and nothing reads them.
+set_source_files_properties(aero/particles/tree_sum.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
