@@ -6,6 +6,8 @@ option(FLAPSIM_WITH_RENDER "Build the OpenGL renderer and the figure/render/view
 option(FLAPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLAPSIM_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(FLAPSIM_WITH_PYTHON "Build the Python module (needs pybind11, NumPy and the Python headers)" ON)
+# libFuzzer targets in tests/fuzz/ (clang; with the Asan build type, the sanitizer tree of scripts/sanitize)
+option(FLAPSIM_FUZZERS "Build the libFuzzer targets (clang only); every source gets coverage instrumentation" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo or Asan" FORCE)
@@ -22,6 +24,13 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
 set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
+
+if(FLAPSIM_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FLAPSIM_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # The build tree holds the core library and the data where an installed prefix does, for the data is found
 # relative to the library (core/io/shipped_data.hpp): build/lib/ and build/share/flapsim, a link to assets/.

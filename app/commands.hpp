@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/case/run_cost.hpp"
+
 namespace flapsim::app {
 
 using Action = std::function<int()>;
@@ -23,12 +25,16 @@ struct Unavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// `--max-memory SIZE` (8G, 512M, bytes) into budget.max_memory_bytes, for check and run (app/cmd_check.cpp).
+void add_max_memory_option(CLI::App& cmd, RunBudget& budget);
+
 void register_main_job(CLI::App& app, Action& action);  // `flapsim` with no subcommand
 void register_figure_command(CLI::App& app, Action& action);
 void register_figures_command(CLI::App& app, Action& action);  // app/cmd_figures.cpp
 void register_check_command(CLI::App& app, Action& action);  // app/cmd_check.cpp
 void register_run_command(CLI::App& app, Action& action);    // app/cmd_run.cpp
 void register_modes_command(CLI::App& app, Action& action);  // app/cmd_modes.cpp
+void register_calibrate_command(CLI::App& app, Action& action);  // app/cmd_calibrate.cpp
 void register_render_command(CLI::App& app, Action& action);  // app/cmd_render.cpp
 void register_view_command(CLI::App& app, Action& action);   // app/cmd_view.cpp
 

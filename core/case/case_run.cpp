@@ -28,11 +28,28 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   c.shed_fraction = spec.wake.shed_fraction;
   c.core_radius = default_core_radius(model.lattice);
   c.wake_core_radius = spec.wake.core_radius;  // 0: the solver's default
+  c.lattice_rows = spec.wake.lattice_rows;
+  c.viscosity = spec.wake.viscosity;
+  c.tree_theta = spec.wake.tree_theta;
+  c.particle_spacing = spec.wake.particle_spacing;  // 0: the solver's default, likewise below
+  c.particle_core = spec.wake.particle_core;
+  c.particle_removal_distance = spec.wake.removal_distance;
+  c.core_growth = spec.wake.core_growth;
   c.reference_area = model.reference_area();
   return c;
 }
 
-CaseRun::CaseRun(CaseSpec spec) : spec_(std::move(spec)), model_(build_case_model(spec_)) {
+namespace {
+
+CaseModel model_within_budget(const CaseSpec& spec, const RunBudget& budget) {
+  require_within_budget(spec, estimate_run_cost(spec), budget);
+  return build_case_model(spec);
+}
+
+}  // namespace
+
+CaseRun::CaseRun(CaseSpec spec, const RunBudget& budget)
+    : spec_(std::move(spec)), model_(model_within_budget(spec_, budget)) {
   try {
     solver_ = std::make_unique<AeroSolver>(aero_config(spec_, model_));
     if (spec_.structure) {

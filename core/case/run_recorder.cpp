@@ -3,6 +3,8 @@
 #include <limits>
 #include <numbers>
 
+#include "core/aero/particles/particle_field.hpp"
+
 namespace flapsim {
 
 RunRecorder::RunRecorder(const CaseRun& run, int threads) : run_(run) {
@@ -37,6 +39,7 @@ void RunRecorder::record(const CaseStep& step) {
     first_nonconvergence_ = describe_nonconvergence(*step.coupling, step.beat.t, run_.spec().coupling);
   summary_.rows.push_back(step.forces);
   beat_rows_.push_back(step.beat);
+  if (run_.spec().wake.model == WakeModel::particles) particle_impulse_.push_back(linear_impulse(step.snapshot.particles));
 }
 
 void RunRecorder::record_failure(const NumericalError& error) {
@@ -55,7 +58,20 @@ RunSummary RunRecorder::summary(double wall_time_s) const {
       s.warnings.push_back(std::to_string(s.wing_beat->nonconverged_steps) +
                            " steps did not converge; the first: " + first_nonconvergence_);
   }
+  if (run_.spec().wake.model == WakeModel::particles) s.particle_wake = particle_wake_report(s);
   return s;
+}
+
+ParticleWakeReport RunRecorder::particle_wake_report(const RunSummary& s) const {
+  const AeroConfig& c = run_.solver().config();
+  ParticleWakeReport r{c.lattice_rows, c.tree_theta, c.viscosity, run_.solver().particle_summary()};
+  const std::size_t first = statistics_window_start(particle_impulse_.size(), s.period, s.dt);
+  if (first < particle_impulse_.size()) {
+    r.window_first_step = s.rows[first].step;
+    r.window_last_step = s.rows.back().step;
+    r.impulse_change = particle_impulse_.back() - particle_impulse_[first];
+  }
+  return r;
 }
 
 }  // namespace flapsim

@@ -1,5 +1,6 @@
 // A run's summary gathered from the run loop, step by step: the force and wing-beat rows, the free wing's
-// first missed tolerance, a numerical failure; at the end the last beat's statistics and the warnings.
+// first missed tolerance, the particles' linear impulse, a numerical failure; at the end the last beat's
+// statistics, the particle wake's report and the warnings.
 // CaseRun::run() writes it as summary.json; the Python module returns it with the rows in memory.
 #pragma once
 
@@ -27,9 +28,13 @@ class RunRecorder {
   const std::vector<WingBeatRow>& beat_rows() const { return beat_rows_; }
 
  private:
+  // summary.json's "particle_wake" from the particles' linear impulse at each step recorded.
+  ParticleWakeReport particle_wake_report(const RunSummary& summary) const;
+
   const CaseRun& run_;
   RunSummary summary_;
   std::vector<WingBeatRow> beat_rows_;
+  std::vector<Vec3> particle_impulse_;  // of each step's snapshot, with the particle wake
   std::string first_nonconvergence_;
 };
 

@@ -18,7 +18,10 @@ nlohmann::ordered_json summary_units() {
                               {"period", "s"},          {"speed", "m/s"},
                               {"frequency", "Hz"},      {"reduced_frequency", "1 (pi frequency mean_chord / speed)"},
                               {"dynamic_pressure", "Pa"}, {"area", "m^2"},
-                              {"mean_chord", "m"}};
+                              {"mean_chord", "m"},      {"viscosity", "m^2/s"},
+                              {"tree_theta", "1"},      {"total_vorticity", "m^3/s"},
+                              {"vorticity_drift", "m^3/s"}, {"linear_impulse", "m^4/s"},
+                              {"impulse_change", "m^4/s"}};
   for (std::size_t c = 2; c < ForceRow::kColumns; ++c) u[std::string(ForceRow::kHeader[c])] = ForceRow::kUnits[c];
   for (const auto& [field, unit] : wing_beat_units()) u[field] = unit;
   return u;
@@ -74,6 +77,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   j["mean"] = mean;
   j["rms"] = rms;
   if (run.wing_beat) j["wing_beat"] = wing_beat_json(*run.wing_beat);
+  if (run.particle_wake) j["particle_wake"] = particle_wake_json(*run.particle_wake);
   j["outputs"] = run.outputs;
   j["units"] = summary_units();
   return j;

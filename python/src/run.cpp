@@ -30,6 +30,7 @@ struct Result {
   RunSummary summary;
   std::vector<WingBeatRow> beat_rows;  // root-angle motions
   bool flapping = false;               // a root-angle motion: wing_beat.csv's rows exist
+  bool particle_wake = false;          // wake model particles: the snapshots carry particles
   std::vector<WingHistory> wings;
   std::vector<AeroSnapshot> snapshots;  // (steps) when kept
 };
@@ -86,6 +87,19 @@ py::list wings(const Result& r) {
   return out;
 }
 
+// The particles of the real wings (a symmetric pair's mirror images, y -> -y with alpha -> (-ax, ay, -az), are
+// implied, as in snapshots.bin): position and alpha (n, 3), {i}, m and m^3/s; sigma (n,), m.
+py::dict particles(const ParticleField& f) {
+  std::vector<Vec3> position, alpha;
+  for (int p = 0; p < f.size(); ++p) position.push_back(f.position(p)), alpha.push_back(f.strength(p));
+  const py::ssize_t n = f.size();
+  py::dict d;
+  d["position"] = point_array(position, {n});
+  d["alpha"] = point_array(alpha, {n});
+  d["sigma"] = float_array(f.sigma, {n});
+  return d;
+}
+
 py::dict snapshot(const Result& r, int step) {
   if (r.snapshots.empty()) throw py::index_error("the run kept no snapshots (run(..., snapshots=False))");
   if (step < 0 || step >= static_cast<int>(r.snapshots.size()))
@@ -109,6 +123,7 @@ py::dict snapshot(const Result& r, int step) {
   }
   py::dict d;
   d["step"] = s.step, d["t"] = s.time, d["wings"] = wing_list;
+  d["particles"] = r.particle_wake ? py::object(particles(s.particles)) : py::object(py::none());
   d["force"] = vector_array(s.totals.force_i), d["moment"] = vector_array(s.totals.moment_i), d["power"] = s.totals.power;
   return d;
 }
@@ -134,6 +149,7 @@ Result run(const py::object& case_or_path, const py::dict& overrides, const py::
   py::gil_scoped_release release;  // taken back for on_step and to look for Ctrl-C after every step
   CaseRun case_run(std::move(c.spec));
   result.flapping = case_run.spec().motion.kind == MotionKind::RootAngles;
+  result.particle_wake = case_run.spec().wake.model == WakeModel::particles;
   RunRecorder recorder(case_run, omp_get_max_threads());
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -175,7 +191,8 @@ void add_run(py::module_& m) {
       .def("snapshot", &snapshot, py::arg("step"),
            "The state of step `step`: per wing corners (n_chord+1, n_span+1, 3), circulation and delta_cp "
            "(n_chord, n_span), deflection or None, wake_nodes (wake_rows+1, n_span+1, 3), wake_circulation "
-           "(wake_rows, n_span), force, moment, power; and the totals");
+           "(wake_rows, n_span), force, moment, power; the totals; and particles: None unless the wake model "
+           "is particles, else the real wings' particles, position and alpha (n, 3), sigma (n,)");
   m.def("run", &run, py::arg("case_or_path"), py::arg("overrides") = py::dict(), py::arg("on_step") = py::none(),
         py::arg("threads") = py::none(), py::arg("snapshots") = true,
         "Runs a case through the solver in memory; see flapsim.run");

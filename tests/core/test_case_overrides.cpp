@@ -39,11 +39,33 @@ TEST(CaseOverrides, MakeTheSectionsOnTheirPath) {
 
 TEST(CaseOverrides, TheCaseRulesNameTheOverride) {
   EXPECT_EQ(input_error([] { with(toml::table{{"flow.speed", -1.0}}); }),
-            "/cases/plate.toml: override flow.speed: expected a positive number (m/s), got -1");
+            "/cases/plate.toml: override flow.speed: expected a number in [1e-06, 10000] (m/s), got -1");
   EXPECT_EQ(input_error([] { with(toml::table{{"flow.speed", "fast"}}); }),
             "/cases/plate.toml: override flow.speed: expected a number, got the string \"fast\"");
   EXPECT_EQ(input_error([] { with(toml::table{{"lattice.spanwise", 2.5}}); }),
             "/cases/plate.toml: override lattice.spanwise: expected an integer, got the number 2.5");
+}
+
+// The case format's limits (case_spec.hpp, lattice.hpp) bound an override as they bound the file's value:
+// the same problem, the override named in place of the file's line.
+TEST(CaseOverrides, TheCaseLimitsBoundAnOverride) {
+  const auto file_error = [](const std::string& from, const std::string& to) {  // the value in the file instead
+    std::string text(kCase);
+    text.replace(text.find(from), from.size(), to);
+    return input_error([&] { parse_case(text, "/cases/plate.toml"); });
+  };
+  EXPECT_EQ(input_error([] { with(toml::table{{"time.steps", 20'000'000}}); }),
+            "/cases/plate.toml: override time.steps: expected an integer in [1, 10000000], got 20000000");
+  EXPECT_EQ(file_error("steps = 4", "steps = 20000000"),
+            "/cases/plate.toml:9: [time] steps: expected an integer in [1, 10000000], got 20000000");
+  EXPECT_EQ(input_error([] { with(toml::table{{"flow.speed", 1e5}}); }),
+            "/cases/plate.toml: override flow.speed: expected a number in [1e-06, 10000] (m/s), got 100000");
+  EXPECT_EQ(file_error("speed = 3.0", "speed = 1e5"),
+            "/cases/plate.toml:3: [flow] speed: expected a number in [1e-06, 10000] (m/s), got 100000");
+  EXPECT_EQ(input_error([] { with(toml::table{{"lattice.spanwise", 5000}}); }),
+            "/cases/plate.toml: override lattice.spanwise: expected an integer in [1, 1000], got 5000");
+  EXPECT_EQ(input_error([] { with(toml::table{{"wake.model", "particles"}, {"wake.viscosity", 2.0}}); }),
+            "/cases/plate.toml: override wake.viscosity: expected a number in [0, 1] (kinematic viscosity, m^2/s), got 2");
 }
 
 TEST(CaseOverrides, AnUnknownKeyOrSectionIsNamedWithTheNearestValidOne) {
@@ -64,7 +86,7 @@ TEST(CaseOverrides, AKeyMustBeADottedPathThroughSections) {
 TEST(CaseOverrides, TheFilesOwnErrorsKeepTheirLine) {
   const std::string bad = std::string(kCase) + "[lattice]\nspanwise = 0\n";
   EXPECT_EQ(input_error([&] { parse_case(bad, "/cases/plate.toml", toml::table{{"flow.speed", 4.0}}); }),
-            "/cases/plate.toml:11: [lattice] spanwise: expected an integer >= 1, got 0");
+            "/cases/plate.toml:11: [lattice] spanwise: expected an integer in [1, 1000], got 0");
 }
 
 }  // namespace

@@ -27,15 +27,19 @@ std::string error_of(const std::string& text) {
 
 }  // namespace
 
-// Left out, the model is the shipped moth and the stiffness factor the model's own (the moth's 300).
+// Left out, the model is the shipped moth, and the skin and stiffness factor the model's own (the moth's:
+// the membrane, 300).
 TEST(StructureOptions, DefaultsAreThePapers) {
   const StructureOptions o = parse("[structure]\n");
   EXPECT_EQ(o.dofs, DofSet::Paper);
-  EXPECT_EQ(o.skin, SkinModel::Membrane);
+  EXPECT_FALSE(o.skin.has_value());
   EXPECT_FALSE(o.stiffness_factor.has_value());
   WingModel wing;
-  wing.corrugation_bending_factor = 300.0;
+  EXPECT_EQ(o.skin_for(wing), SkinModel::Membrane);
+  wing.out_of_plane_stiffness_factor = 300.0;
+  wing.skin = SkinModel::Plate;
   EXPECT_EQ(o.factor_for(wing), 300.0);
+  EXPECT_EQ(o.skin_for(wing), SkinModel::Plate);
   EXPECT_EQ(o.modes, 4);
   EXPECT_EQ(o.model_or_moth(), asset_path("moth/model.toml"));
 }
@@ -69,11 +73,11 @@ TEST(StructureOptions, BadInputNamesFileLineAndKey) {
             "cases/run.toml:2: [structure] dofs: expected one of 'paper', 'full', got \"all\"");
   EXPECT_EQ(error_of("[structure]\nskin = 1\n"), "cases/run.toml:2: [structure] skin: expected a string, got the integer 1");
   EXPECT_EQ(error_of("[structure]\nstiffness_factor = -3.0\n"),
-            "cases/run.toml:2: [structure] stiffness_factor: expected a positive number (a factor), got -3");
+            "cases/run.toml:2: [structure] stiffness_factor: expected a number in [1e-06, 1e+06] (a factor), got -3");
   EXPECT_EQ(error_of("[structure]\nstiffness_factor = \"300\"\n"),
             "cases/run.toml:2: [structure] stiffness_factor: expected a number, got the string \"300\"");
   EXPECT_EQ(error_of("[structure]\nmodes = 2.5\n"), "cases/run.toml:2: [structure] modes: expected an integer, got the number 2.5");
-  EXPECT_EQ(error_of("[structure]\nmodes = 0\n"), "cases/run.toml:2: [structure] modes: expected an integer >= 1, got 0");
+  EXPECT_EQ(error_of("[structure]\nmodes = 0\n"), "cases/run.toml:2: [structure] modes: expected an integer in [1, 100], got 0");
   EXPECT_EQ(error_of("[structure]\nmodel = \"nowhere/model.toml\"\n"),
             "cases/run.toml:2: [structure] model: no such file 'cases/nowhere/model.toml'");
 }

@@ -64,7 +64,8 @@ def test_load_case_applies_the_overrides_and_run_takes_the_case():
 
 
 @pytest.mark.parametrize("overrides, message", [
-    ({"flow.speed": -1.0}, "override flow.speed: expected a positive number (m/s), got -1"),
+    ({"flow.speed": -1.0}, "override flow.speed: expected a number in [1e-06, 10000] (m/s), got -1"),
+    ({"time.steps": 20000000}, "override time.steps: expected an integer in [1, 10000000], got 20000000"),
     ({"flow.speed": "fast"}, "override flow.speed: expected a number, got the string \"fast\""),
     ({"flow.sped": 4.0}, "override flow.sped: unknown key 'sped' (did you mean 'speed'?)"),
     ({"lattice.spanwise": 2.5}, "override lattice.spanwise: expected an integer, got the number 2.5"),
@@ -96,6 +97,23 @@ def test_result_arrays_have_the_documented_shapes():
     np.testing.assert_array_equal(s["force"], [result.forces[c][5] for c in ("Fx", "Fy", "Fz")])
     with pytest.raises(IndexError):
         result.snapshot(12)
+
+
+def test_a_particle_wake_snapshot_holds_its_particles():
+    # The small peer case with two lattice rows behind the wing: the rows shed after them become particles.
+    result = flapsim.run(PEER, overrides={**SMALL, "time.steps": 8, "wake.model": "particles", "wake.lattice_rows": 2})
+    assert result.snapshot(0)["particles"]["position"].shape == (0, 3)  # no wake yet
+    p = result.snapshot(7)["particles"]
+    n = len(p["sigma"])
+    assert n > 0 and p["position"].shape == (n, 3) and p["alpha"].shape == (n, 3) and (p["sigma"] > 0).all()
+    # summary.json's impulse_change is the particles' linear impulse 1/2 sum x x alpha (Saffman 1992, sec. 3.2)
+    # at the window's last snapshot less at its first: 8 steps are under a beat, so steps 0 (no particles) to 7.
+    change = result.summary["particle_wake"]["impulse_change"]
+    assert (change["first_step"], change["last_step"]) == (0, 7)
+    impulse = 0.5 * np.cross(p["position"], p["alpha"]).sum(axis=0)
+    np.testing.assert_allclose(change["value"], impulse, rtol=1e-12, atol=1e-12 * np.linalg.norm(impulse))
+    assert np.linalg.norm(impulse) > 0
+    assert flapsim.run(PEER, overrides=SMALL).snapshot(0)["particles"] is None  # a free wake has none
 
 
 def test_on_step_sees_every_row_and_false_ends_the_run():

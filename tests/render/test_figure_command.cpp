@@ -7,6 +7,9 @@
 #include <iterator>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "core/io/shipped_data.hpp"
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
 
@@ -49,9 +52,12 @@ TEST_F(FigureCommand, MainJobDrawsTheFigureSetAndTheWakeVideo) {
     EXPECT_EQ(image.height, 720) << name;
   }
   EXPECT_NE(r.out.find("flapsim-out/contact_sheet.png\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("video -> flapsim-out/wake/manduca_forced.mp4\n"), std::string::npos) << r.out;
-  EXPECT_GT(fs::file_size(dir() / "flapsim-out/wake/manduca_forced.mp4"), 10000u);
-  EXPECT_TRUE(fs::exists(dir() / "flapsim-out/wake/frames/frame_00089.png"));  // 2 beats, 1.5 s each at 30 fps
+  EXPECT_NE(r.out.find("video -> flapsim-out/wake/manduca_long.mp4\n"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(dir() / "flapsim-out/wake/manduca_long.mp4"), 10000u);
+  EXPECT_TRUE(fs::exists(dir() / "flapsim-out/wake/frames/frame_00179.png"));  // 4 beats, 1.5 s each at 30 fps
+  const auto summary = nlohmann::json::parse(contents(dir() / "flapsim-out/wake/summary.json"));
+  EXPECT_EQ(summary["steps"], 161);  // 4 beats of 40 steps, and step 0
+  EXPECT_GT(summary["particle_wake"]["particles"].get<int>(), 0);
 }
 
 TEST_F(FigureCommand, BadOptionsStopWithOneLineAndNoOutput) {
@@ -137,4 +143,21 @@ TEST_F(FigureCommand, ModesAnimateDrawsTheOscillationAndRefusesBadOptions) {
   expect_refused("modes moth -o out --animate 5", "flapsim: error: --animate: mode 5 asked for, but only 4 modes are "
                                                   "computed (raise -n)\n", 0);
   expect_refused("modes moth -o out --animate 1 --size 161x90", "--size: a video needs an even width and height", 0);
+}
+
+// `flapsim modes` draws DIR/modes.png for the model it is given: the calibrated moth (plate skin, its own
+// zone factors) and the shipped one give different pictures of the paper's Fig. 3 size.
+TEST_F(FigureCommand, ModesDrawsThePictureOfTheModelItIsGiven) {
+  const Run calibrated =
+      flapsim("modes '" + flapsim::asset_path("moth/calibrated/model.toml").string() + "' -o calibrated");
+  ASSERT_EQ(calibrated.status, 0) << calibrated.err;
+  EXPECT_NE(calibrated.out.find("wrote calibrated/modes.csv, mode_shapes.csv and modes.png\n"), std::string::npos)
+      << calibrated.out;
+  const Run moth = flapsim("modes moth -o moth");
+  ASSERT_EQ(moth.status, 0) << moth.err;
+  const flapsim::render::Image a = flapsim::test_support::read_png(dir() / "calibrated/modes.png");
+  const flapsim::render::Image b = flapsim::test_support::read_png(dir() / "moth/modes.png");
+  EXPECT_EQ(a.width, 1280);
+  EXPECT_EQ(a.height, 720);
+  EXPECT_NE(a.rgba, b.rgba);
 }

@@ -5,7 +5,8 @@
 // its reference in captures/, and its layout is checked against its own pixels: the frame is drawn once
 // whole and once with the scene's 3-D part alone, and no label (nor the time) may cover a drawn pixel of
 // the scene or another label, every pixel the overlay adds to the view must lie in a label's box, and the
-// force plot's texts stay off its data box.
+// force plot's texts stay off its data box. Last, the particle wake at 640 x 360 on a light and a dark
+// background.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -159,3 +160,32 @@ TEST_P(WingFrames, MidRunFrameWithPanels) {
 
 INSTANTIATE_TEST_SUITE_P(, WingFrames, ::testing::Values(Size{640, 360}, Size{1280, 720}, Size{2560, 1440}),
                          [](const ::testing::TestParamInfo<Size>& info) { return info.param.name(); });
+
+// The coarse moth with the particle wake after two beats (two lattice rows, the rest particles), the wing
+// plain so the colour bar explains the particles, on the default light background and on a dark one:
+// shaded balls sized by their cores must read on both.
+TEST(ParticleWakeFrame, OnALightAndADarkBackground) {
+  const Size size{640, 360};
+  render::OffscreenRenderer renderer(render::GlBackend::Auto, size.width, size.height, render::kAnimationSamples);
+  CaseSpec spec = coarse_forced_moth();
+  spec.wake.model = WakeModel::particles;
+  spec.wake.lattice_rows = 2;
+  spec.time.steps = 33;  // two beats of 16 steps, and step 0
+  AeroSnapshot last;
+  run_steps(spec, [&](const CaseStep& step) {
+    last = step.snapshot;
+    return true;
+  });
+  ASSERT_GT(last.particles.size(), 100);
+  scene::WingSceneOptions options;
+  options.field = WingField::None;
+  options.veins = options.nodes = false;
+  options.width_px = size.width, options.height_px = size.height;
+  options.freestream = Freestream{spec.flow.speed, spec.flow.alpha, spec.flow.beta}.velocity();
+  scene::WingSceneScaler scaler(options.field);
+  scaler.add(last);
+  scene::Scene s = scene::wing_scene(last, options, scaler.scales());
+  EXPECT_TRUE(matches_capture(renderer.render(s), "particle_wake_moth_light", renderer.context().description()));
+  s.background = {0.08f, 0.09f, 0.11f, 1};
+  EXPECT_TRUE(matches_capture(renderer.render(s), "particle_wake_moth_dark", renderer.context().description()));
+}
