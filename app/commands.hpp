@@ -25,6 +25,9 @@ struct Unavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct FiguresRequest;  // app/figure.hpp
+// The options `flapsim figure` and `flapsim figures` share (app/cmd_figure.cpp).
+void add_figure_options(CLI::App* cmd, FiguresRequest& request);
 // `--max-memory SIZE` (8G, 512M, bytes) into budget.max_memory_bytes, for check and run (app/cmd_check.cpp).
 void add_max_memory_option(CLI::App& cmd, RunBudget& budget);
 

@@ -12,13 +12,26 @@ namespace flapsim::app {
 
 const std::vector<FigureEntry>& figure_registry() {
   static const std::vector<FigureEntry> entries = {
-      {.name = "mesh", .what = "Fig. 2: the structural model and the aerodynamic lattice", .scene = mesh_figure},
-      {.name = "modes", .what = "Fig. 3: the first four natural modes with their frequencies", .scene = modes_figure},
-      {.name = "roots", .what = "Fig. 4: the root angles over one wing beat", .plot = roots_figure},
-      {.name = "wake", .what = "Fig. 5: the wake after one wing beat, front underside view", .scene = wake_figure},
+      {.name = "mesh",
+       .what = "Fig. 2: the structural model and the aerodynamic lattice",
+       .scene = mesh_figure,
+       .unavailable = mesh_unavailable},
+      {.name = "modes",
+       .what = "Fig. 3: the first four natural modes with their frequencies",
+       .scene = modes_figure,
+       .unavailable = modes_unavailable},
+      {.name = "roots",
+       .what = "Fig. 4: the root angles over one wing beat",
+       .plot = roots_figure,
+       .unavailable = roots_unavailable},
+      {.name = "wake",
+       .what = "Fig. 5: the wake after one wing beat, front underside view",
+       .scene = wake_figure,
+       .unavailable = wake_unavailable},
       {.name = "forces",
        .what = "Figs. 6-8: force components, magnitude, direction; forced, free and no wake",
-       .plot = forces_figure},
+       .plot = forces_figure,
+       .unavailable = forces_unavailable},
   };
   return entries;
 }
@@ -52,9 +65,17 @@ Dimensions parse_dimensions(const std::string& text, const std::string& option, 
   return {a, b};
 }
 
-FigureOptions parse_figure_options(const std::string& lattice, Dimensions size) {
-  const Dimensions panels = parse_dimensions(lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
-  return {panels.first, panels.second, size.first, size.second};
+FigureOptions parse_figure_options(const FiguresRequest& request, FigureSource source, Dimensions size) {
+  FigureOptions options;
+  if (source.spec) options.lattice = source.spec->lattice;
+  if (request.lattice) {
+    const Dimensions panels = parse_dimensions(*request.lattice, "--lattice", "NCxNS (chordwise x spanwise panels)");
+    options.lattice.n_chord = panels.first, options.lattice.n_span = panels.second;
+  }
+  options.source = std::move(source);
+  options.width_px = size.first, options.height_px = size.second;
+  options.quiet = request.quiet;
+  return options;
 }
 
 }  // namespace flapsim::app

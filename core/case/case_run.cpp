@@ -10,6 +10,7 @@
 #include "core/case/structure_snapshot.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/coupling/inertial_loads.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/forces_csv.hpp"
@@ -88,6 +89,7 @@ int CaseRun::run_steps(const StepCallback& on_step) {
   AeroSnapshot snapshot;
   int done = 0;
   for (int k = solver_->step(); k < spec_.time.steps; ++k) {
+    throw_if_stop_requested();
     std::optional<CouplingStepReport> coupling;
     if (coupler_)
       coupling = coupler_->iterate(*solver_);
@@ -153,6 +155,8 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
     });
   } catch (const NumericalError& e) {
     recorder.record_failure(e);
+  } catch (const Interrupted& e) {  // every row so far is whole: the writers flush row by row
+    recorder.record_interruption(e);
   }
   RunSummary summary = recorder.summary(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   summary.outputs = std::move(outputs);

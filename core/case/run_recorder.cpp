@@ -4,6 +4,8 @@
 #include <numbers>
 
 #include "core/aero/particles/particle_field.hpp"
+#include "core/case/case_warnings.hpp"
+#include "core/common/format.hpp"
 
 namespace flapsim {
 
@@ -26,12 +28,7 @@ RunRecorder::RunRecorder(const CaseRun& run, int threads) : run_(run) {
   s.reference_area = run.solver().reference_area();
   s.axes = wind_axes(run.solver().config().freestream.velocity());
   s.rows.reserve(spec.time.steps);
-  if (spec.coupling.condition == WingCondition::Free && spec.motion.angles.twist)
-    s.warnings.push_back("[coupling] wing = \"free\": the prescribed twist is not applied (the structure twists the wing)");
-  if (spec.structure && spec.motion.kind != MotionKind::RootAngles)
-    s.warnings.push_back("[structure] is used by root-angle motions only (inertial force, free wing): this run ignores it");
-  if (spec.motion.periodic() && spec.time.steps * spec.time.dt < s.period)
-    s.warnings.push_back("the run is shorter than one cycle: the statistics cover every step");
+  s.warnings = case_warnings(spec);
 }
 
 void RunRecorder::record(const CaseStep& step) {
@@ -45,6 +42,14 @@ void RunRecorder::record(const CaseStep& step) {
 void RunRecorder::record_failure(const NumericalError& error) {
   summary_.status = "numerical_error";
   summary_.error = error.what();
+}
+
+void RunRecorder::record_interruption(const Interrupted& stop) {
+  const std::vector<ForceRow>& rows = summary_.rows;
+  summary_.status = "interrupted";
+  summary_.signal = stop.signal();
+  summary_.error = std::string(stop.what()) +
+                   (rows.empty() ? " before the first step" : " after " + step_label(rows.back().step, rows.back().t));
 }
 
 RunSummary RunRecorder::summary(double wall_time_s) const {

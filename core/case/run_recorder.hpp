@@ -1,6 +1,7 @@
 // A run's summary gathered from the run loop, step by step: the force and wing-beat rows, the free wing's
-// first missed tolerance, the particles' linear impulse, a numerical failure; at the end the last beat's
-// statistics, the particle wake's report and the warnings.
+// first missed tolerance, the particles' linear impulse, a numerical failure or a stop request; at the end
+// the last beat's statistics and the particle wake's report. The warnings are the case's (case_warnings.hpp)
+// and the free wing's missed tolerances.
 // CaseRun::run() writes it as summary.json; the Python module returns it with the rows in memory.
 #pragma once
 
@@ -9,6 +10,7 @@
 
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/output/run_summary.hpp"
 #include "core/output/wing_beat.hpp"
 
@@ -21,6 +23,8 @@ class RunRecorder {
 
   void record(const CaseStep& step);
   void record_failure(const NumericalError& error);  // status "numerical_error", with its message
+  // Status "interrupted", the signal, and the message naming the last step done.
+  void record_interruption(const Interrupted& stop);
 
   // Everything recorded so far, the last wing beat summarized (root-angle motions) and `wall_time_s`;
   // `outputs` is left to the caller.
