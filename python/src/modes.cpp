@@ -13,9 +13,14 @@ namespace {
 
 py::dict modes(const py::object& model_or_case, int n) {
   if (n < 1) throw InputError("n: expected a positive number of modes, got " + std::to_string(n));
-  StructureOptions options = py::isinstance<Case>(model_or_case)
-                                 ? case_structure_options(model_or_case.cast<const Case&>().spec)
-                                 : modes_job_options({.input = std::string(py::str(model_or_case)), .modes = n});
+  StructureOptions options;
+  if (py::isinstance<Case>(model_or_case)) {
+    options = case_structure_options(model_or_case.cast<const Case&>().spec);
+  } else {
+    ModesJob job;
+    job.input = py::str(model_or_case);
+    options = modes_job_options(job);
+  }
   options.modes = n;
   std::optional<ModesResult> found;
   {
