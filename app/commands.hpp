@@ -36,6 +36,7 @@ void register_figure_command(CLI::App& app, Action& action);
 void register_figures_command(CLI::App& app, Action& action);  // app/cmd_figures.cpp
 void register_check_command(CLI::App& app, Action& action);  // app/cmd_check.cpp
 void register_run_command(CLI::App& app, Action& action);    // app/cmd_run.cpp
+void register_sweep_command(CLI::App& app, Action& action);  // app/cmd_sweep.cpp
 void register_modes_command(CLI::App& app, Action& action);  // app/cmd_modes.cpp
 void register_calibrate_command(CLI::App& app, Action& action);  // app/cmd_calibrate.cpp
 void register_render_command(CLI::App& app, Action& action);  // app/cmd_render.cpp

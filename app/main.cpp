@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   register_figures_command(app, action);
   register_check_command(app, action);
   register_run_command(app, action);
+  register_sweep_command(app, action);
   register_modes_command(app, action);
   register_calibrate_command(app, action);
   register_render_command(app, action);

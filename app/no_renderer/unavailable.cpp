@@ -6,6 +6,7 @@
 #include "app/draw/mode_animation.hpp"
 #include "app/draw/modes_plot.hpp"
 #include "app/draw/render_job.hpp"
+#include "app/draw/sweep_plot.hpp"
 #include "app/draw/wing_beat_plot.hpp"
 #include "app/figure.hpp"
 #include "app/view/view_command.hpp"
@@ -27,6 +28,7 @@ void write_modes_plot(const std::filesystem::path&, const ModesResult&, const Mo
 void write_wing_beat_plot(const std::filesystem::path&, const std::string&, double, const WingBeatPlotOptions&) {
   unavailable("wing-beat plots");
 }
+void write_sweep_plot(const std::filesystem::path&, const SweepResult&) { unavailable("sweep plots"); }
 
 }  // namespace flapsim::app
 

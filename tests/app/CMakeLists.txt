@@ -5,7 +5,8 @@ add_executable(flapsim_cli_tests test_cli.cpp test_cli_options.cpp test_cli_sign
                                  test_progress.cpp)
 target_link_libraries(flapsim_cli_tests PRIVATE flapsim_app GTest::gtest GTest::gtest_main util)  # util: forkpty
 target_compile_definitions(flapsim_cli_tests PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>"
-                                                     FLAPSIM_CASES_DIR="${PROJECT_SOURCE_DIR}/assets/cases")
+                                                     FLAPSIM_CASES_DIR="${PROJECT_SOURCE_DIR}/assets/cases"
+                                                     FLAPSIM_HAS_RENDER=$<BOOL:${FLAPSIM_WITH_RENDER}>)
 add_dependencies(flapsim_cli_tests flapsim)
 gtest_discover_tests(flapsim_cli_tests DISCOVERY_TIMEOUT 60)
 

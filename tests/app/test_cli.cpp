@@ -397,6 +397,46 @@ TEST_F(Cli, RunVtkAsciiWritesTheFramesAsText) {
   }
 }
 
+// `flapsim sweep` (docs/sweeps.md): the table, the cases and the plot, a run again that runs nothing, and a bad
+// sweep refused in one line with nothing written.
+TEST_F(Cli, SweepWritesATableTheCasesAndAPlotAndRunsNothingTwice) {
+  write("tiny.toml", kTiny);
+  write("sweep.toml", "case = \"tiny.toml\"\nplot = [\"mean_Fz\", \"reduced_frequency\"]\n[vary]\n"
+                      "flow.speed = [4.0, 5.0, 6.0]\nmotion.frequency_hz = [8.0, 10.0]\n");
+  const Result r = flapsim("sweep sweep.toml -o swept --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "sweep.toml: 6 cases (6 run now, 0 finished before), 0 failed -> swept\n");
+  EXPECT_EQ(lines_of(r.err).size(), FLAPSIM_HAS_RENDER ? 6u : 7u) << r.err;  // a line a case (and no sweep.png)
+  const auto rows = lines_of(read_all(dir() / "swept" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[0].rfind("case,flow.speed,motion.frequency_hz,status,speed,frequency,reduced_frequency,", 0), 0u);
+  EXPECT_EQ(rows[4].rfind("003,5,10,ok,5.0,10.0,", 0), 0u) << rows[4];
+  for (const char* file : {"sweep.json", "cases/005/forces.csv", "cases/005/summary.json"})
+    EXPECT_TRUE(fs::exists(dir() / "swept" / file)) << file;
+  EXPECT_EQ(fs::exists(dir() / "swept" / "sweep.png"), bool(FLAPSIM_HAS_RENDER));  // drawn with Cairo
+  EXPECT_FALSE(fs::exists(dir() / "swept" / "cases" / "005" / "snapshots.bin"));
+  const Result again = flapsim("sweep sweep.toml -o swept -q");
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(again.out + again.err, "");
+  EXPECT_EQ(lines_of(read_all(dir() / "swept" / "sweep.csv")), rows);
+}
+
+TEST_F(Cli, ABadSweepExitsTwoInOneLineWritingNothing) {
+  write("tiny.toml", kTiny);
+  for (const std::string& vary : {std::string("[vary]\n"), std::string("[vary]\nflow.speed = [4.0, 0.0]\n"),
+                                  std::string("mode = \"zip\"\n[vary]\nflow.speed = [4.0]\nlattice.spanwise = [2, 3]\n"),
+                                  std::string("[vary]\nflow.sped = [4.0]\n")}) {
+    SCOPED_TRACE(vary);
+    write("sweep.toml", "case = \"tiny.toml\"\n" + vary);
+    const Result r = flapsim("sweep sweep.toml -o swept");
+    EXPECT_EQ(r.status, 2);
+    const auto err = lines_of(r.err);
+    ASSERT_EQ(err.size(), 1u) << r.err;
+    EXPECT_EQ(err[0].rfind("flapsim: error: sweep.toml:", 0), 0u) << err[0];
+    expect_no_output_besides({"tiny.toml", "sweep.toml"});
+  }
+}
+
 // kTiny with the particle wake: one lattice row, so the rows shed from step 2 on are particles.
 std::string tiny_particles(const std::string& more_keys = "") {
   std::string text = kTiny;

@@ -132,6 +132,26 @@ TEST_F(Signals, ASignalEndsTheRunAndKeepsEveryWholeRowSoFar) {
   }
 }
 
+// A sweep stopped by Ctrl-C (docs/sweeps.md): the case that had ended stays whole with its row, the one
+// running leaves nothing, sweep.csv has no partial row, and the exit status is 130.
+TEST_F(Signals, ASignalEndsASweepKeepingItsFinishedCases) {
+  std::ofstream(dir() / "long.toml") << kLongCase;
+  std::ofstream(dir() / "sweep.toml") << "case = \"long.toml\"\nmode = \"zip\"\n[vary]\ntime.steps = [4, 200000]\n";
+  const pid_t pid = start(dir(), {"sweep", "sweep.toml", "-o", "out", "--jobs", "1"});
+  for (int wait = 0; wait < 1500 && !fs::exists(dir() / "out/cases/000"); ++wait)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_FALSE(staging_with_rows(dir() / "out" / "cases", 20).empty()) << contents(dir() / ".stderr");
+  kill(pid, SIGINT);
+  EXPECT_EQ(exit_status(pid), 130);
+  EXPECT_TRUE(fs::exists(dir() / "out/cases/000/summary.json"));
+  EXPECT_FALSE(fs::exists(dir() / "out/cases/001"));
+  const auto rows = lines_of(contents(dir() / "out/sweep.csv"));
+  ASSERT_EQ(rows.size(), 2u);  // the header and case 000
+  EXPECT_EQ(rows[1].rfind("000,4,ok,", 0), 0u) << rows[1];
+  for (const auto& e : fs::recursive_directory_iterator(dir() / "out"))
+    EXPECT_EQ(e.path().filename().string().rfind(".flapsim-staging", 0), std::string::npos) << e.path();
+}
+
 TEST_F(Signals, WhatAKilledRunLeftIsReportedAndCleanedByTheNextRun) {
   std::ofstream(dir() / "long.toml") << kLongCase;
   const pid_t pid = start(dir(), {"run", "long.toml", "-o", "out"});
