@@ -89,7 +89,7 @@ TEST_F(CliOptions, EveryBadCommandLineExitsTwoWithOneLine) {
 }
 
 TEST_F(CliOptions, HelpTextsFitInAHundredColumnsAndShowNoFlagDefaults) {
-  for (const char* command : {"", "run", "check", "render", "view", "figure", "figures", "modes", "calibrate"}) {
+  for (const char* command : {"", "run", "check", "sweep", "render", "view", "figure", "figures", "modes", "calibrate"}) {
     const Run r = flapsim(std::string(command) + " --help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_EQ(r.err, "") << command;

@@ -44,7 +44,8 @@ SweepSpec parse_sweep(std::string_view text, const std::filesystem::path& file) 
       const auto text_of = column.value<std::string>();
       if (!text_of || std::find(columns.begin(), columns.end(), *text_of) == columns.end())
         top.fail("plot", "expected names of sweep.csv's output columns (" + columns.front() + " .. " +
-                             columns.back() + ", docs/sweeps.md), got " + sweep_value_text(column));
+                             columns.back() + ", docs/sweeps.md), got " +
+                             (text_of ? "\"" + *text_of + "\"" : sweep_value_text(column)));
       s.plot.push_back(*text_of);
     }
   } else {
