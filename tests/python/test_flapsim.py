@@ -173,8 +173,10 @@ def test_modes_equal_the_programs_modes_csv(tmp_path):
 
 
 def test_a_numerical_failure_keeps_the_steps_before_it():
-    # A free wake whose shed vortices have (almost) no core blows up within the steps of a fast flap.
+    # Particles of a hundredth of a millimetre's core in a wind of 5 cm/s, piled up behind the flapping wing,
+    # induce speeds far above 100 U within a few steps: the particle wake blows up.
     with pytest.raises(flapsim.NumericalError) as error:
-        flapsim.run(PEER, overrides={"time.steps": 60, "wake.core_radius": 1e-12, "motion.phi_deg.sin": [89.0]})
+        flapsim.run(PEER, overrides={"time.steps": 60, "lattice.spanwise": 4, "flow.speed": 0.05, "wake.model": "particles",
+                                     "wake.lattice_rows": 1, "wake.particle_core": 1e-5, "wake.viscosity": 0.0})
     assert "step" in str(error.value)
     assert 0 < len(error.value.result.forces["step"]) < 60
