@@ -11,6 +11,10 @@ foreach(target IN LISTS FLAPSIM_FUZZ_TARGETS)
                    -DSECONDS=15 "-DSEEDS=${FLAPSIM_FUZZ_SEEDS_${target}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(Fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
+# All of them and nothing else (scripts/sanitize --fuzz): the core and the targets, none of the suite.
+list(TRANSFORM FLAPSIM_FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)
+add_custom_target(fuzzers)
+add_dependencies(fuzzers ${fuzz_executables})
 # The session's request parsing needs none of the renderer: its two sources, compiled in here.
 target_sources(fuzz_http_request PRIVATE ${PROJECT_SOURCE_DIR}/app/view/input_event.cpp
                                          ${PROJECT_SOURCE_DIR}/app/view/request_head.cpp)
