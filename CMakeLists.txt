@@ -5,6 +5,7 @@ project(flapsim VERSION 0.1.0 LANGUAGES CXX)
 option(FLAPSIM_WITH_RENDER "Build the OpenGL renderer and the figure/render/view commands (needs OSMesa, ImGui, FFmpeg)" ON)
 option(FLAPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLAPSIM_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(FLAPSIM_WITH_PYTHON "Build the Python module (needs pybind11, NumPy and the Python headers)" ON)
 # libFuzzer targets in tests/fuzz/ (clang; with the Asan build type, the sanitizer tree of scripts/sanitize)
 option(FLAPSIM_FUZZERS "Build the libFuzzer targets (clang only); every source gets coverage instrumentation" OFF)
 
@@ -31,9 +32,16 @@ if(FLAPSIM_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Where the program finds its shipped data (assets/) when run from the build tree.
-set(FLAPSIM_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+# The build tree holds the core library and the data where an installed prefix does, for the data is found
+# relative to the library (core/io/shipped_data.hpp): build/lib/ and build/share/flapsim, a link to assets/.
+# The program itself stays at the top: build/flapsim.
+include(GNUInstallDirs)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(FLAPSIM_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/flapsim)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${FLAPSIM_BUILD_DATA_DIR} SYMBOLIC)
 
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # the core's Biot-Savart sums; the app, tests and benchmarks set threads
 add_subdirectory(core)
 if(FLAPSIM_WITH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
@@ -41,6 +49,10 @@ else()
   set(FLAPSIM_WITH_RENDER OFF)
 endif()
 add_subdirectory(app)
+include(cmake/install.cmake)
+if(FLAPSIM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(FLAPSIM_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,7 @@
 #include "core/common/errors.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/io/csv_table.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/scene/forces_figure.hpp"
 

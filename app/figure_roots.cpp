@@ -2,7 +2,7 @@
 // angles of a case.
 #include "app/figure_scenes.hpp"
 #include "core/case/input/kinematics_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/scene/roots_figure.hpp"
 
 namespace flapsim::app {

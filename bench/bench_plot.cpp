@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/case/input/kinematics_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/scene/roots_figure.hpp"
 #include "render/plot/plot_output.hpp"
 

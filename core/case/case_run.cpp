@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "core/case/input/wing_model_file.hpp"
-#include "core/case/case_warnings.hpp"
+#include "core/case/run_recorder.hpp"
 #include "core/case/structure_snapshot.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
@@ -65,6 +65,11 @@ CaseRun::CaseRun(CaseSpec spec, const RunBudget& budget)
   }
 }
 
+double CaseRun::dynamic_pressure() const {
+  const double u_ref = solver_->reference_speed();
+  return 0.5 * spec_.flow.density * u_ref * u_ref;
+}
+
 WingBeatRow CaseRun::wing_beat_row(const AeroSolution& s) const {
   WingBeatRow r;
   r.step = s.step;
@@ -76,18 +81,6 @@ WingBeatRow CaseRun::wing_beat_row(const AeroSolution& s) const {
   if (wing_mass_) {
     const Vec3 right = rigid_inertial_force(wing_mass_->mass, {wing_mass_->x_cg, wing_mass_->y_cg}, s.wings.front().pose);
     r.inertial = spec_.wing.symmetric ? Vec3(2 * right.x(), 0.0, 2 * right.z()) : right;  // the image: y -> -y
-  }
-  return r;
-}
-
-ParticleWakeReport CaseRun::particle_wake_report(const std::vector<Vec3>& impulse, const RunSummary& summary) const {
-  const AeroConfig& c = solver_->config();
-  ParticleWakeReport r{c.lattice_rows, c.tree_theta, c.viscosity, solver_->particle_summary()};
-  const std::size_t first = statistics_window_start(impulse.size(), summary.period, summary.dt);
-  if (first < impulse.size()) {
-    r.window_first_step = summary.rows[first].step;
-    r.window_last_step = summary.rows.back().step;
-    r.impulse_change = impulse.back() - impulse[first];
   }
   return r;
 }
@@ -132,74 +125,41 @@ int CaseRun::run_steps(const StepCallback& on_step) {
 }
 
 RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
-  RunSummary summary;
-  summary.case_name = spec_.name;
-  summary.case_file = spec_.file;
-  summary.threads = options.threads;
-  summary.steps = spec_.time.steps;
-  summary.dt = spec_.time.dt;
-  summary.period = spec_.motion.periodic() ? spec_.motion.period() : std::numeric_limits<double>::infinity();
-  const double u_ref = solver_->reference_speed();
-  summary.dynamic_pressure = 0.5 * spec_.flow.density * u_ref * u_ref;
-  summary.reference_area = solver_->reference_area();
-  summary.axes = wind_axes(solver_->config().freestream.velocity());
-  summary.rows.reserve(spec_.time.steps);
-  summary.warnings = case_warnings(spec_);
-  const bool flapping = spec_.motion.kind == MotionKind::RootAngles;
-
+  RunRecorder recorder(*this, options.threads);
   const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> outputs{"forces.csv"};
   ForcesCsvWriter forces(out.file("forces.csv"));
-  summary.outputs.push_back("forces.csv");
   std::optional<WingBeatCsvWriter> beat_csv;
-  if (flapping) {
+  if (spec_.motion.kind == MotionKind::RootAngles) {
     beat_csv.emplace(out.file("wing_beat.csv"));
-    summary.outputs.push_back("wing_beat.csv");
+    outputs.push_back("wing_beat.csv");
   }
-  std::vector<WingBeatRow> beat_rows;
-  std::vector<Vec3> particle_impulse;  // of each step's snapshot, with the particle wake
   std::optional<SnapshotWriter> frames;
-  std::string first_nonconvergence;
   fault_step_ = options.fault_step;
   try {
     run_steps([&](const CaseStep& step) {
-      if (step.coupling && !step.coupling->converged && first_nonconvergence.empty())
-        first_nonconvergence = describe_nonconvergence(*step.coupling, step.beat.t, spec_.coupling);
+      recorder.record(step);
       forces.write(step.forces);
       if (beat_csv) beat_csv->write(step.beat);
       if (options.snapshots) {
         if (!frames) {
-          frames.emplace(out.file("snapshots.bin"),
-                         aero_frames_metadata(step.snapshot, spec_.name, spec_.time.dt, spec_.time.steps));
-          summary.outputs.push_back("snapshots.bin");
+          frames.emplace(out.file("snapshots.bin"), aero_frames_metadata(step.snapshot, spec_.name, spec_.time.dt,
+                                                                         spec_.time.steps, dynamic_pressure()));
+          outputs.push_back("snapshots.bin");
         }
         frames->write(aero_frame(step.snapshot));
       }
-      summary.rows.push_back(step.forces);
-      beat_rows.push_back(step.beat);
-      if (spec_.wake.model == WakeModel::particles) particle_impulse.push_back(linear_impulse(step.snapshot.particles));
       if (options.on_snapshot) options.on_snapshot(step.snapshot);
       if (options.on_step) options.on_step(step.index + 1);
       return true;
     });
   } catch (const NumericalError& e) {
-    summary.status = "numerical_error";
-    summary.error = e.what();
+    recorder.record_failure(e);
   } catch (const Interrupted& e) {  // every row so far is whole: the writers flush row by row
-    summary.status = "interrupted";
-    summary.signal = e.signal();
-    summary.error = std::string(e.what()) + (summary.rows.empty() ? " before the first step" :
-                    " after " + step_label(summary.rows.back().step, summary.rows.back().t));
+    recorder.record_interruption(e);
   }
-  if (flapping) {
-    const std::size_t first = statistics_window_start(beat_rows.size(), summary.period, summary.dt);
-    const double work = first < beat_rows.size() ? solver_->work(beat_rows[first].t, beat_rows.back().t) : 0.0;
-    summary.wing_beat = summarize_wing_beat(beat_rows, first, work);
-    if (summary.wing_beat->nonconverged_steps > 0)
-      summary.warnings.push_back(std::to_string(summary.wing_beat->nonconverged_steps) +
-                                 " steps did not converge; the first: " + first_nonconvergence);
-  }
-  if (spec_.wake.model == WakeModel::particles) summary.particle_wake = particle_wake_report(particle_impulse, summary);
-  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RunSummary summary = recorder.summary(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  summary.outputs = std::move(outputs);
   summary.outputs.push_back("summary.json");
   write_summary_json(out.file("summary.json"), summary);
   return summary;

@@ -57,6 +57,7 @@ class CaseRun {
   const CaseSpec& spec() const { return spec_; }
   const CaseModel& model() const { return model_; }
   const AeroSolver& solver() const { return *solver_; }
+  double dynamic_pressure() const;  // q_ref = 0.5 rho U_ref^2 of the coefficients and Delta Cp, Pa
 
   // The run loop: every step of the case from the solver's current state, in order, until the last step
   // or until `on_step` returns false. Returns the steps committed. Throws NumericalError from the solver
@@ -72,8 +73,6 @@ class CaseRun {
 
  private:
   WingBeatRow wing_beat_row(const AeroSolution& solution) const;
-  // summary.json's "particle_wake" from the particles' linear impulse at each step done.
-  ParticleWakeReport particle_wake_report(const std::vector<Vec3>& impulse, const RunSummary& summary) const;
 
   CaseSpec spec_;
   CaseModel model_;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/case/case_spec.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/modal_analysis.hpp"
@@ -36,6 +37,9 @@ struct ModesResult {
 
 // What `job.input` asks for, with the job's overrides: the options, `model` set to the model.toml to load.
 StructureOptions modes_job_options(const ModesJob& job);
+// The same for a case already read: its [structure], else its moth [wing] model; InputError naming the
+// case file if it has neither.
+StructureOptions case_structure_options(const CaseSpec& spec);
 
 // What `job.input` names, for its default output directory: "moth"; a case's name (its `name` key, else
 // the file's stem); a model.toml's directory's name (a model is its own directory of files).

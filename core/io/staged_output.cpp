@@ -98,9 +98,4 @@ void StagedOutput::commit() {
   committed_ = true;
 }
 
-fs::path asset_path(const std::string& relative) {
-  if (const char* root = std::getenv("FLAPSIM_ASSETS"); root && *root) return fs::path(root) / relative;
-  return fs::path(FLAPSIM_SOURCE_ASSETS) / relative;
-}
-
 }  // namespace flapsim

@@ -38,8 +38,4 @@ class StagedOutput {
 // The marker a staging directory holds until commit: "<pid>\n<absolute target>\n".
 inline constexpr const char* kStagingMarker = ".flapsim-staging";
 
-// Absolute path of a shipped asset: $FLAPSIM_ASSETS/<relative> if that variable is set, else the
-// source tree's assets/ directory the program was built from.
-std::filesystem::path asset_path(const std::string& relative);
-
 }  // namespace flapsim

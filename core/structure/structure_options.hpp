@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "core/common/enum_names.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/skin_model.hpp"
-#include "core/io/staged_output.hpp"
 #include "core/model/wing_model.hpp"
 #include "core/structure/dof_map.hpp"
 

@@ -8,7 +8,7 @@
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/csv_table.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/modal_analysis.hpp"
 

@@ -4,6 +4,7 @@
 // paper's kinds by their MAC-tracked labels.
 #include <gtest/gtest.h>
 
+#include "core/io/shipped_data.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/modal_analysis.hpp"
 #include "tests/support/moth_calibrations.hpp"

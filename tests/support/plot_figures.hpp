@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/case/input/kinematics_file.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/scene/forces_figure.hpp"
 #include "core/scene/roots_figure.hpp"
 
