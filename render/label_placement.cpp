@@ -75,6 +75,17 @@ SceneFootprint::SceneFootprint(const scene::Scene& scene, const ViewTransform& v
     const double r = 0.5 * p.size_px * ui_scale + kEdge;
     squares_.push_back({c->x() - r, c->y() - r, c->x() + r, c->y() + r});
   }
+  for (const scene::Sphere& sphere : scene.spheres) {
+    // The painter's square of side 2 radius facing the camera, the ball's disc inscribed in it.
+    const auto c = project(view, sphere.centre);
+    if (!c) continue;
+    double radius = 0;
+    for (const Vec3& side : {view.right, view.up}) {
+      const auto edge = project(view, sphere.centre + sphere.radius * side);
+      if (edge) radius = std::max(radius, (*edge - *c).norm());
+    }
+    discs_.push_back({*c, radius + kEdge});
+  }
   for (const Triangle& t : triangles_) bounds_.push_back(bounds_of({t.a, t.b, t.c}, kEdge));
   for (const Quad& q : quads_) {
     const Vec2 across(-q.along.y(), q.along.x());
@@ -82,11 +93,12 @@ SceneFootprint::SceneFootprint(const scene::Scene& scene, const ViewTransform& v
     bounds_.push_back(bounds_of({q.centre + l + w, q.centre + l - w, q.centre - l + w, q.centre - l - w}, 0));
   }
   bounds_.insert(bounds_.end(), squares_.begin(), squares_.end());
+  for (const Disc& d : discs_) bounds_.push_back(bounds_of({d.centre}, d.radius));
 }
 
 int SceneFootprint::hits(const ImageRect& box, int enough) const {
   int count = 0;
-  const std::size_t n_triangles = triangles_.size(), n_quads = quads_.size();
+  const std::size_t n_triangles = triangles_.size(), n_quads = quads_.size(), first_disc = bounds_.size() - discs_.size();
   for (std::size_t k = 0; k < bounds_.size() && count < enough; ++k) {
     if (!bounds_[k].overlaps(box)) continue;
     bool meets = true;  // a marker's square is its bounds
@@ -104,6 +116,10 @@ int SceneFootprint::hits(const ImageRect& box, int enough) const {
       const Vec2 l = q.half_length * q.along, w = q.half_width * across;
       const std::array<Vec2, 4> corners = {q.centre + l + w, q.centre + l - w, q.centre - l - w, q.centre - l + w};
       meets = !separated(corners, box, q.along) && !separated(corners, box, across);
+    } else if (k >= first_disc) {
+      const Disc& d = discs_[k - first_disc];  // the box's point nearest the centre is within the radius
+      const Vec2 nearest(std::clamp(d.centre.x(), box.left, box.right), std::clamp(d.centre.y(), box.top, box.bottom));
+      meets = (nearest - d.centre).squaredNorm() < d.radius * d.radius;
     }
     if (meets) ++count;
   }
@@ -113,7 +129,8 @@ int SceneFootprint::hits(const ImageRect& box, int enough) const {
 std::vector<ImageRect> places_around(const Vec2& anchor, const Vec2& size, const Vec2& preferred_offset, double gap) {
   const Vec2 at = anchor + preferred_offset;
   std::vector<ImageRect> places = {{at.x() - 0.5 * size.x(), at.y() - size.y(), at.x() + 0.5 * size.x(), at.y()}};
-  for (int k = 1; k <= 6; ++k) ring(places, anchor, size, k * gap);
+  // Farther rings, further apart, for an anchor under a window of the overlay (a colour bar).
+  for (int k : {1, 2, 3, 4, 5, 6, 8, 10, 13, 16, 20}) ring(places, anchor, size, k * gap);
   return places;
 }
 
@@ -127,15 +144,17 @@ std::vector<ImageRect> corners_of(const ImageRect& area, const Vec2& size, doubl
 }
 
 std::vector<ImageRect> place_boxes(const std::vector<std::vector<ImageRect>>& places, const SceneFootprint& footprint,
-                                   const ImageRect& area) {
+                                   const ImageRect& area, const std::vector<ImageRect>& obstacles) {
   std::vector<ImageRect> placed;
   for (const std::vector<ImageRect>& candidates : places) {
     if (candidates.empty()) throw std::invalid_argument("place_boxes: a box with no place to go");
     auto meets_placed = [&](const ImageRect& r) {
-      return std::any_of(placed.begin(), placed.end(), [&](const ImageRect& p) { return p.overlaps(r); });
+      auto meets = [&](const ImageRect& p) { return p.overlaps(r); };
+      return std::any_of(placed.begin(), placed.end(), meets) || std::any_of(obstacles.begin(), obstacles.end(), meets);
     };
     std::optional<ImageRect> chosen;
-    // The least bad place when no place is free: inside the area, clear of the boxes placed, fewest hits.
+    // The least bad place when no place is free: inside the area, clear of the obstacles and boxes placed,
+    // fewest hits.
     std::optional<ImageRect> fallback;
     int fallback_score = std::numeric_limits<int>::max();
     for (const ImageRect& r : candidates) {

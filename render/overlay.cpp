@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/colour_contrast.hpp"
 #include "core/scene/plot_figure.hpp"
 
 namespace flapsim::render {
@@ -79,6 +80,12 @@ ImageRect text_rect(ImVec2 at, const std::string& text) {
 
 ImVec2 top_left(const ImageRect& r) { return ImVec2(static_cast<float>(r.left), static_cast<float>(r.top)); }
 
+// The window being built (between Begin and End), as it is drawn.
+ImageRect window_rect() {
+  const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  return {at.x, at.y, at.x + size.x, at.y + size.y};
+}
+
 // The colour ramp in a box of `size` at the cursor.
 void colour_ramp(const scene::ColourBar& bar, ImVec2 size, float scale) {
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -135,6 +142,7 @@ void Overlay::panel_window(const scene::Panel& panel, const scene::ColourBar* ba
   }
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - margin, margin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::Begin("##panel", nullptr, flags);
+  layout_.windows.push_back(window_rect());
   ImGui::TextWrapped("%s", panel.title.c_str());
   ImGui::Separator();
   float name_width = 0;
@@ -284,6 +292,7 @@ void Overlay::plot_window(const scene::Plot& plot, const scene::Viewport& area) 
   ImGui::SetNextWindowSize(ImVec2(hi.x - lo.x, hi.y - lo.y), ImGuiCond_Always);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6.0f * scale, 4.0f * scale));
   ImGui::Begin("##plot", nullptr, kFixedWindow & ~ImGuiWindowFlags_AlwaysAutoResize);
+  layout_.windows.push_back(window_rect());
   plot_box(plot, std::nullopt);
   ImGui::End();
   ImGui::PopStyleVar();
@@ -291,12 +300,14 @@ void Overlay::plot_window(const scene::Plot& plot, const scene::Viewport& area) 
 
 namespace {
 
-void colour_bar_window(const scene::ColourBar& bar, float scale) {
+// Returns the window's rectangle.
+ImageRect colour_bar_window(const scene::ColourBar& bar, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
   const float margin = 8.0f * scale;
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - margin, io.DisplaySize.y - margin), ImGuiCond_Always,
                           ImVec2(1, 1));
   ImGui::Begin("##colour_bar", nullptr, kFixedWindow);
+  const ImageRect rect = window_rect();
   ImGui::TextUnformatted(bar.title.c_str());
   colour_ramp(bar, ImVec2(160.0f * scale, 12.0f * scale), scale);
   const std::string lo = format_value(bar.min), hi = format_value(bar.max);
@@ -304,6 +315,7 @@ void colour_bar_window(const scene::ColourBar& bar, float scale) {
   ImGui::SameLine(ImGui::GetStyle().WindowPadding.x + 160.0f * scale - ImGui::CalcTextSize(hi.c_str()).x);
   ImGui::TextUnformatted(hi.c_str());
   ImGui::End();
+  return rect;
 }
 
 std::string time_text(double t) {
@@ -350,25 +362,28 @@ void Overlay::draw(const scene::Scene& scene, const ViewTransform& view, int wid
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DeltaTime = 1.0f / 60.0f;
   // An auto-sized window measures its contents in one frame and is drawn at that size in the next; the
-  // panel leaves out in the second what did not fit in the first.
+  // panel leaves out in the second what did not fit in the first. The labels go in the second, clear of
+  // the windows as drawn.
   fit_ = {};
-  std::vector<ImageRect> label_boxes;
   for (int frame = 0; frame < 2; ++frame) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    if (frame == 0) label_boxes = place_labels(scene, view);  // text sizes need a frame begun
     layout_ = {};
-    layout_.labels = label_boxes;
-    build_frame(scene, view, label_boxes);
+    build_windows(scene, view);
+    if (frame == 1) {
+      layout_.labels = place_labels(scene, view, layout_.windows);
+      draw_labels(scene, layout_.labels);
+    }
     ImGui::Render();
     if (frame == 0) fit_.shrink_to_fit();
   }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-// Each label's box near its anchor, then the time's in a corner of the view, clear of the drawing and of
-// each other where there is room.
-std::vector<ImageRect> Overlay::place_labels(const scene::Scene& scene, const ViewTransform& view) {
+// Each label's box near its anchor, then the time's in a corner of the view, clear of the drawing, the
+// windows and each other where there is room.
+std::vector<ImageRect> Overlay::place_labels(const scene::Scene& scene, const ViewTransform& view,
+                                             const std::vector<ImageRect>& windows) {
   std::vector<std::vector<ImageRect>> places;
   const double gap = 3.0 * ui_scale_;
   for (const scene::Label& label : scene.labels) {
@@ -383,7 +398,10 @@ std::vector<ImageRect> Overlay::place_labels(const scene::Scene& scene, const Vi
     places.push_back(corners_of(to_rect(view.viewport), Vec2(size.x, size.y), 8.0 * ui_scale_));
   }
   if (places.empty()) return {};
-  std::vector<ImageRect> boxes = place_boxes(places, SceneFootprint(scene, view, ui_scale_), to_rect(view.viewport));
+  std::vector<ImageRect> obstacles;
+  for (const ImageRect& w : windows) obstacles.push_back(w.grown(1.0));  // the half pixel a box is snapped by
+  std::vector<ImageRect> boxes =
+      place_boxes(places, SceneFootprint(scene, view, ui_scale_), to_rect(view.viewport), obstacles);
   for (ImageRect& b : boxes) {  // on whole pixels, as the text is drawn crisp there
     const double dx = std::round(b.left) - b.left, dy = std::round(b.top) - b.top;
     b = {b.left + dx, b.top + dy, b.right + dx, b.bottom + dy};
@@ -391,23 +409,29 @@ std::vector<ImageRect> Overlay::place_labels(const scene::Scene& scene, const Vi
   return boxes;
 }
 
-void Overlay::build_frame(const scene::Scene& scene, const ViewTransform& view, const std::vector<ImageRect>& label_boxes) {
-  ImDrawList* background = ImGui::GetBackgroundDrawList();
-  for (std::size_t k = 0; k < scene.labels.size(); ++k) {
-    const ImageRect& box = label_boxes[k];
-    background->AddText(top_left(box), to_imgui(scene.labels[k].colour), scene.labels[k].text.c_str());
-  }
-  if (scene.time) {
-    const ImageRect& box = label_boxes.back();
-    background->AddText(fonts_.mono, fonts_.mono->FontSize, top_left(box), IM_COL32(30, 30, 30, 255),
-                        time_text(*scene.time).c_str());
-  }
+// Under the windows (ImGui's background list), each in its colour made readable on the scene's background.
+void Overlay::draw_labels(const scene::Scene& scene, const std::vector<ImageRect>& boxes) {
+  // The enhanced contrast (7:1) for the colour, so that the anti-aliased strokes of a 12 px text, which
+  // never quite reach its colour, still read at 4.5:1.
+  auto readable = [&](const scene::Colour& c) {
+    return to_imgui(scene::readable_on(c, scene.background, scene::kEnhancedTextContrast));
+  };
+  constexpr scene::Colour kTimeColour{30 / 255.0f, 30 / 255.0f, 30 / 255.0f, 1.0f};
+  ImDrawList* list = ImGui::GetBackgroundDrawList();
+  for (std::size_t k = 0; k < scene.labels.size(); ++k)
+    list->AddText(top_left(boxes[k]), readable(scene.labels[k].colour), scene.labels[k].text.c_str());
+  if (scene.time)
+    list->AddText(fonts_.mono, fonts_.mono->FontSize, top_left(boxes.back()), readable(kTimeColour),
+                  time_text(*scene.time).c_str());
+}
+
+void Overlay::build_windows(const scene::Scene& scene, const ViewTransform& view) {
   const scene::ColourBar* bar = scene.colour_bar && scene.colour_bar->stops.size() >= 2 ? &*scene.colour_bar : nullptr;
   if (scene.panel) {
     panel_window(*scene.panel, bar, scene.plot_area.has_value(), view.viewport);
     if (scene.panel->plot && scene.plot_area) plot_window(*scene.panel->plot, *scene.plot_area);
   } else if (bar) {
-    colour_bar_window(*bar, ui_scale_);
+    layout_.windows.push_back(colour_bar_window(*bar, ui_scale_));
   }
 }
 

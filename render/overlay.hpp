@@ -1,11 +1,12 @@
-// The scene's 2-D parts drawn with Dear ImGui over the 3-D image: labels near their anchors' image
-// positions, placed so that none covers the drawing or another label (render/label_placement.hpp), the
-// time in a free corner of the view, the panel (title, rows, legend, colour bar, plot) in the top-right
-// corner fitted to the image's height, the plot in the scene's plot area when it has one, the colour bar
-// in the bottom-right corner when there is no panel. Text is anti-aliased DejaVu Sans (the time DejaVu
-// Sans Mono, so its digits do not shift from frame to frame) at 12 px times the UI scale. No platform
-// backend: the display size and a fixed time step are set by hand and nothing is saved (no imgui.ini),
-// so the same scene gives the same pixels.
+// The scene's 2-D parts drawn with Dear ImGui over the 3-D image: the panel (title, rows, legend, colour
+// bar, plot) in the top-right corner fitted to the image's height, the plot in the scene's plot area when
+// it has one, the colour bar in the bottom-right corner when there is no panel; then labels near their
+// anchors' image positions and the time in a corner of the view, placed so that none covers the drawing,
+// one of those windows or another label (render/label_placement.hpp), each in its colour made readable
+// on the scene's background (core/scene/colour_contrast.hpp). Text is anti-aliased DejaVu Sans (the time
+// DejaVu Sans Mono, so its digits do not shift from frame to frame) at 12 px times the UI scale. No
+// platform backend: the display size and a fixed time step are set by hand and nothing is saved (no
+// imgui.ini), so the same scene gives the same pixels.
 #pragma once
 
 #include <cstddef>
@@ -25,6 +26,7 @@ namespace flapsim::render {
 // Where the overlay put its texts in the last image, in image pixels: for tests that nothing overlaps.
 struct OverlayLayout {
   std::vector<ImageRect> labels;      // the scene's labels in order, then the time when shown
+  std::vector<ImageRect> windows;     // the panel, the plot's and the colour bar's, those drawn
   std::vector<ImageRect> plot_texts;  // the plot's title, series names and range numbers
   std::optional<ImageRect> plot_box;  // the plot's data box
 };
@@ -42,8 +44,10 @@ class Overlay {
   const OverlayLayout& layout() const { return layout_; }
 
  private:
-  void build_frame(const scene::Scene& scene, const ViewTransform& view, const std::vector<ImageRect>& label_boxes);
-  std::vector<ImageRect> place_labels(const scene::Scene& scene, const ViewTransform& view);
+  void build_windows(const scene::Scene& scene, const ViewTransform& view);
+  std::vector<ImageRect> place_labels(const scene::Scene& scene, const ViewTransform& view,
+                                      const std::vector<ImageRect>& windows);
+  void draw_labels(const scene::Scene& scene, const std::vector<ImageRect>& boxes);
   void panel_window(const scene::Panel& panel, const scene::ColourBar* bar, bool plot_elsewhere,
                     const PixelRect& viewport);
   void plot_window(const scene::Plot& plot, const scene::Viewport& area);

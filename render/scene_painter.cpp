@@ -135,7 +135,7 @@ void ScenePainter::draw(const scene::Scene& scene, const ViewTransform& view, in
   glUniform3f(mesh_.uniform("u_towards_camera"), float(l.x()), float(l.y()), float(l.z()));
   glDepthMask(GL_TRUE);
   draw_triangles(scene, false);
-  draw_spheres(scene, vp_matrix, l);
+  draw_spheres(scene, vp_matrix, view);
   mesh_.use();
   glDepthMask(GL_FALSE);
   draw_triangles(scene, true);
@@ -168,13 +168,12 @@ void ScenePainter::draw_triangles(const scene::Scene& scene, bool translucent) {
   upload_and_draw_triangles(mesh_batch_, floats(kMeshLayout));
 }
 
-void ScenePainter::draw_spheres(const scene::Scene& scene, const Eigen::Matrix4f& view_projection, const Vec3& towards_camera) {
+void ScenePainter::draw_spheres(const scene::Scene& scene, const Eigen::Matrix4f& view_projection, const ViewTransform& view) {
   if (scene.spheres.empty()) return;
-  const scene::Camera& c = scene.camera;
-  const Vec3 right = (c.target - c.eye).cross(c.up).normalized(), up = towards_camera.cross(right);
   spheres_.use();
   glUniformMatrix4fv(spheres_.uniform("u_view_projection"), 1, GL_FALSE, view_projection.data());
-  for (const auto& [name, v] : {std::pair{"u_right", right}, std::pair{"u_up", up}, std::pair{"u_towards_camera", towards_camera}})
+  for (const auto& [name, v] :
+       {std::pair{"u_right", view.right}, std::pair{"u_up", view.up}, std::pair{"u_towards_camera", view.towards_camera}})
     glUniform3f(spheres_.uniform(name), float(v.x()), float(v.y()), float(v.z()));
   staging_.clear();
   for (const scene::Sphere& s : scene.spheres) {

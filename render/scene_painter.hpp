@@ -27,7 +27,7 @@ class ScenePainter {
 
  private:
   void draw_triangles(const scene::Scene& scene, bool translucent);
-  void draw_spheres(const scene::Scene& scene, const Eigen::Matrix4f& view_projection, const Vec3& towards_camera);
+  void draw_spheres(const scene::Scene& scene, const Eigen::Matrix4f& view_projection, const ViewTransform& view);
   void draw_segments(const scene::Scene& scene);
   void draw_points(const scene::Scene& scene);
 

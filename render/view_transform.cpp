@@ -33,6 +33,8 @@ ViewTransform view_transform(const scene::Camera& camera, const scene::Bounds& c
   view(1, 3) = -u.dot(camera.eye);
   view(2, 3) = f.dot(camera.eye);
   t.towards_camera = -f;
+  t.right = s;
+  t.up = u;
 
   // Depth of the content's corners along f.
   double near = 0.1, far = 100.0;

@@ -17,6 +17,7 @@ struct ViewTransform {
   Eigen::Matrix4d view_projection = Eigen::Matrix4d::Identity();  // world -> clip
   PixelRect viewport;
   Vec3 towards_camera{0, 0, 1};  // unit, world: the head-light direction
+  Vec3 right{1, 0, 0}, up{0, 1, 0};  // unit, world: the image's x and (upwards) y axes
 
   // Image pixel coordinates (x right, y down from the top-left corner) of a world point; the point must be
   // in front of the camera.

@@ -53,6 +53,21 @@ TEST(LabelPlacement, FootprintCoversWhatIsDrawnAndNoMore) {
   EXPECT_EQ(f.hits({0, 0, kWidth, kHeight}), 3);
 }
 
+// A sphere covers the disc of its silhouette: radius 20 world units = 20 px here, and a pixel of edge.
+TEST(LabelPlacement, FootprintCoversASpheresDisc) {
+  scene::Scene s = pixel_scene();
+  s.spheres.push_back({Vec3(200, 150, 0), 20.0f, {}});
+  const SceneFootprint f(s, view_of(s), 1.0);
+  EXPECT_TRUE(f.covers({195, 125, 205, 131}));   // above the centre, 19 .. 25 px from it
+  EXPECT_FALSE(f.covers({195, 120, 205, 128}));  // 22 px away: clear
+  EXPECT_TRUE(f.covers({219, 145, 230, 155}));   // right, 19 px
+  // Inside the disc's bounding square, towards its corner: 16 and 15 px from the centre along the axes
+  // (21.9 px away) is clear, 12 and 13 px (17.7 px) is not.
+  EXPECT_FALSE(f.covers({216, 132, 220, 135}));
+  EXPECT_TRUE(f.covers({212, 134, 216, 137}));
+  EXPECT_EQ(f.hits({0, 0, kWidth, kHeight}), 1);
+}
+
 TEST(LabelPlacement, ASegmentsWidthFollowsTheUiScale) {
   scene::Scene s = pixel_scene();
   s.segments.push_back({Vec3(300, 50, 0), Vec3(300, 250, 0), {}, 4.0f});
@@ -62,7 +77,7 @@ TEST(LabelPlacement, ASegmentsWidthFollowsTheUiScale) {
 
 TEST(LabelPlacement, TheSceneAskedPlaceComesFirstThenTheRings) {
   const std::vector<ImageRect> places = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
-  ASSERT_EQ(places.size(), 1u + 6 * 8);
+  ASSERT_EQ(places.size(), 1u + 11 * 8);
   EXPECT_DOUBLE_EQ(places[0].left, 80);  // centred on the anchor, its bottom 4 px above
   EXPECT_DOUBLE_EQ(places[0].bottom, 96);
   EXPECT_DOUBLE_EQ(places[1].bottom, 97);  // then above, 3 px away
@@ -70,6 +85,8 @@ TEST(LabelPlacement, TheSceneAskedPlaceComesFirstThenTheRings) {
   EXPECT_DOUBLE_EQ(places[3].top, 103);    // below
   EXPECT_DOUBLE_EQ(places[4].right, 97);   // left
   EXPECT_DOUBLE_EQ(places[9].bottom, 94);  // the second ring, 6 px away
+  EXPECT_DOUBLE_EQ(places[1 + 6 * 8].bottom, 76);   // the seventh, 8 gaps (24 px) away
+  EXPECT_DOUBLE_EQ(places[1 + 10 * 8].bottom, 40);  // the last, 20 gaps (60 px) away
 }
 
 TEST(LabelPlacement, ALabelMovesOffTheDrawingAndOffAnotherLabel) {
@@ -88,6 +105,25 @@ TEST(LabelPlacement, ALabelMovesOffTheDrawingAndOffAnotherLabel) {
   EXPECT_EQ(boxes[1].top, around[4].top);
   for (const ImageRect& b : boxes) EXPECT_FALSE(f.covers(b));
   EXPECT_FALSE(boxes[0].overlaps(boxes[1]));
+}
+
+// An obstacle (a window of the overlay, e.g. a colour bar) over the asked place and the one above sends
+// the label right of its anchor; with no free place it still stays off the obstacle.
+TEST(LabelPlacement, ALabelStaysOffTheObstacles) {
+  const scene::Scene s = pixel_scene();
+  const SceneFootprint f(s, view_of(s), 1.0);
+  const std::vector<ImageRect> around = places_around(Vec2(100, 100), Vec2(40, 10), Vec2(0, -4), 3);
+  const ImageRect window{60, 60, 102, 98};  // on around[0] (80 .. 120 x 86 .. 96) and around[1] (87 .. 97)
+  const ImageRect box = place_boxes({around}, f, kImage, {window}).front();
+  EXPECT_EQ(box.left, around[2].left);
+  EXPECT_EQ(box.top, around[2].top);
+  EXPECT_FALSE(box.overlaps(window));
+
+  scene::Scene crowded = pixel_scene();
+  scene::add_quad(crowded, Vec3(0, 0, 0), Vec3(kWidth, 0, 0), Vec3(kWidth, kHeight, 0), Vec3(0, kHeight, 0), {});
+  const SceneFootprint everywhere(crowded, view_of(crowded), 1.0);
+  const ImageRect forced = place_boxes({around}, everywhere, kImage, {window}).front();
+  EXPECT_FALSE(forced.overlaps(window));
 }
 
 TEST(LabelPlacement, PlacesLeavingTheAreaAreSkipped) {

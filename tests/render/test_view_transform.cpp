@@ -42,6 +42,8 @@ TEST(ViewTransform, OrthographicTopViewPutsYRightAndXDown) {
   expect_pixel(t.to_image({0, 0.5, 0}), 150, 50);   // +y to the right
   expect_pixel(t.to_image({0.25, 0, 0}), 100, 75);  // +x (aft) down
   EXPECT_TRUE(t.towards_camera.isApprox(Vec3(0, 0, 1)));
+  EXPECT_TRUE(t.right.isApprox(Vec3(0, 1, 0)));  // the image's x axis, +y
+  EXPECT_TRUE(t.up.isApprox(Vec3(-1, 0, 0)));    // up the image, -x
 }
 
 TEST(ViewTransform, OrthographicExtentWidensToTheViewportsAspect) {

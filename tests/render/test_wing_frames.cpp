@@ -3,10 +3,11 @@
 // animation frames are) with its veins, panel and force history, from the
 // shipped forced moth case on a coarse lattice and time step so they run in seconds. Each is compared with
 // its reference in captures/, and its layout is checked against its own pixels: the frame is drawn once
-// whole and once with the scene's 3-D part alone, and no label (nor the time) may cover a drawn pixel of
-// the scene or another label, every pixel the overlay adds to the view must lie in a label's box, and the
-// force plot's texts stay off its data box. Last, the particle wake at 640 x 360 on a light and a dark
-// background.
+// whole and once without its labels and time, and no label (nor the time) may cover a pixel of that (the
+// drawing, the panel, the plot, a colour bar) or meet another label, every pixel the labels add must lie
+// in a label's box, each label must read on the background (WCAG contrast), and the force plot's texts
+// stay off its data box. Last, the particle wake at 640 x 360 on a light and a dark background, its colour
+// bar in the view's corner, checked the same way.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "core/case/case_panel.hpp"
 #include "core/case/case_run.hpp"
 #include "core/io/staged_output.hpp"
+#include "core/scene/colour_contrast.hpp"
 #include "core/scene/force_history.hpp"
 #include "core/scene/wing_scene.hpp"
 #include "render/label_placement.hpp"
@@ -72,6 +74,13 @@ scene::Scene drawing_of(scene::Scene s) {
   return s;
 }
 
+// The scene without its labels' text and the time: the drawing and the windows (panel, plot, colour bar).
+scene::Scene without_labels(scene::Scene s) {
+  for (scene::Label& l : s.labels) l.text.clear();
+  s.time.reset();
+  return s;
+}
+
 bool differs(const std::uint8_t* a, const std::uint8_t* b) {
   for (int c = 0; c < 3; ++c)
     if (std::abs(int(a[c]) - int(b[c])) > 24) return true;
@@ -87,32 +96,47 @@ int pixels_unlike(const render::Image& image, const render::ImageRect& box, cons
   return n;
 }
 
+scene::Colour colour_of(const std::uint8_t* p) { return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, 1.0f}; }
+
+// The highest contrast a pixel of `box` has against `background`: a text's fully covered pixels have its
+// colour, so this is the contrast of the text as drawn.
+double text_contrast(const render::Image& image, const render::ImageRect& box, const scene::Colour& background) {
+  double best = 1;
+  for (int y = std::max(0, int(std::floor(box.top))); y < std::min(image.height, int(std::ceil(box.bottom))); ++y)
+    for (int x = std::max(0, int(std::floor(box.left))); x < std::min(image.width, int(std::ceil(box.right))); ++x)
+      best = std::max(best, scene::contrast_ratio(colour_of(image.pixel(x, y)), background));
+  return best;
+}
+
 void expect_texts_clear(render::OffscreenRenderer& renderer, const scene::Scene& s, const std::string& name) {
   const render::Image whole = renderer.render(s);
   const render::OverlayLayout layout = renderer.overlay_layout();
-  const render::Image drawing = renderer.render(drawing_of(s));
+  const render::Image rest = renderer.render(without_labels(s));
   const render::ViewTransform view = render::view_transform(s.camera, scene::scene_bounds(s), whole.width, whole.height);
   const render::ImageRect viewport = render::to_rect(view.viewport);
-  const std::uint8_t background[3] = {255, 255, 255};
+  auto byte = [](float c) { return static_cast<std::uint8_t>(std::lround(255 * c)); };
+  const std::uint8_t background[3] = {byte(s.background.r), byte(s.background.g), byte(s.background.b)};
   ASSERT_EQ(layout.labels.size(), s.labels.size() + (s.time ? 1 : 0)) << name;
   for (std::size_t k = 0; k < layout.labels.size(); ++k) {
     const render::ImageRect& box = layout.labels[k];
     const std::string what = name + ": " + (k < s.labels.size() ? "label '" + s.labels[k].text + "'" : "the time");
     EXPECT_TRUE(viewport.contains(box)) << what;
-    EXPECT_EQ(pixels_unlike(drawing, box, background), 0) << what << " covers the drawing";
+    EXPECT_EQ(pixels_unlike(rest, box, background), 0) << what << " covers the drawing or a window";
+    for (const render::ImageRect& w : layout.windows) EXPECT_FALSE(box.overlaps(w)) << what << " meets a window";
     for (std::size_t j = 0; j < k; ++j) EXPECT_FALSE(box.overlaps(layout.labels[j])) << what << " meets box " << j;
+    EXPECT_GE(text_contrast(whole, box, s.background), scene::kMinTextContrast) << what << " does not read";
   }
-  // Everything the overlay adds to the view is text in those boxes.
+  // Everything the labels add to the image is text in their boxes.
   int stray = 0;
-  for (int y = view.viewport.y; y < view.viewport.y + view.viewport.height; ++y)
-    for (int x = view.viewport.x; x < view.viewport.x + view.viewport.width; ++x) {
-      if (!differs(whole.pixel(x, y), drawing.pixel(x, y))) continue;
+  for (int y = 0; y < whole.height; ++y)
+    for (int x = 0; x < whole.width; ++x) {
+      if (!differs(whole.pixel(x, y), rest.pixel(x, y))) continue;
       const bool boxed = std::any_of(layout.labels.begin(), layout.labels.end(), [&](const render::ImageRect& b) {
         return b.grown(1.0).contains({x + 0.5, y + 0.5, x + 0.5, y + 0.5});
       });
       stray += !boxed;
     }
-  EXPECT_EQ(stray, 0) << name << ": overlay pixels outside every label's box";
+  EXPECT_EQ(stray, 0) << name << ": label pixels outside every label's box";
   if (!s.plot_area) return;
   ASSERT_TRUE(layout.plot_box) << name;
   const render::ImageRect curves = layout.plot_box->grown(1.5 * renderer.ui_scale());
@@ -185,7 +209,11 @@ TEST(ParticleWakeFrame, OnALightAndADarkBackground) {
   scene::WingSceneScaler scaler(options.field);
   scaler.add(last);
   scene::Scene s = scene::wing_scene(last, options, scaler.scales());
+  ASSERT_TRUE(s.colour_bar);
+  ASSERT_FALSE(s.panel);  // the colour bar has its window in the view's bottom-right corner
   EXPECT_TRUE(matches_capture(renderer.render(s), "particle_wake_moth_light", renderer.context().description()));
+  expect_texts_clear(renderer, s, "particle wake, light");
   s.background = {0.08f, 0.09f, 0.11f, 1};
   EXPECT_TRUE(matches_capture(renderer.render(s), "particle_wake_moth_dark", renderer.context().description()));
+  expect_texts_clear(renderer, s, "particle wake, dark");
 }
