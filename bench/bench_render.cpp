@@ -77,7 +77,7 @@ scene::Scene moth_three_beat_frame(bool overlay) {
   }
   scene::Scene s = scene::wing_scene(snapshot, options, scaler.scales());
   if (!overlay) {
-    s.colour_bar.reset();
+    s.colour_bars.clear();
     s.time.reset();
     s.labels.clear();
   }

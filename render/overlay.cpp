@@ -126,8 +126,8 @@ void section_break() {
 // 100 px (at UI scale 1) wide, with the texts wrapped to it, else as wide as its contents. Values wrap in
 // their column. The rows from `fit.rows_shown` on are left out; the first ImGui frame measures how many
 // must be for the panel to fit the image's height (Overlay::draw).
-void Overlay::panel_window(const scene::Panel& panel, const scene::ColourBar* bar, bool plot_elsewhere,
-                           const PixelRect& viewport) {
+void Overlay::panel_window(const scene::Panel& panel, const std::vector<const scene::ColourBar*>& bars,
+                           bool plot_elsewhere, const PixelRect& viewport) {
   const float scale = ui_scale_;
   const ImGuiIO& io = ImGui::GetIO();
   const ImGuiStyle& style = ImGui::GetStyle();
@@ -181,7 +181,7 @@ void Overlay::panel_window(const scene::Panel& panel, const scene::ColourBar* ba
     }
     fit_.legend_height = ImGui::GetCursorPosY() - top;
   }
-  if (bar) {
+  for (const scene::ColourBar* bar : bars) {
     section_break();
     panel_colour_bar(*bar, scale);
   }
@@ -300,20 +300,23 @@ void Overlay::plot_window(const scene::Plot& plot, const scene::Viewport& area) 
 
 namespace {
 
-// Returns the window's rectangle.
-ImageRect colour_bar_window(const scene::ColourBar& bar, float scale) {
+// The bars one above the other, each its title, its ramp and its ends. Returns the window's rectangle.
+ImageRect colour_bar_window(const std::vector<const scene::ColourBar*>& bars, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
   const float margin = 8.0f * scale;
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - margin, io.DisplaySize.y - margin), ImGuiCond_Always,
                           ImVec2(1, 1));
   ImGui::Begin("##colour_bar", nullptr, kFixedWindow);
   const ImageRect rect = window_rect();
-  ImGui::TextUnformatted(bar.title.c_str());
-  colour_ramp(bar, ImVec2(160.0f * scale, 12.0f * scale), scale);
-  const std::string lo = format_value(bar.min), hi = format_value(bar.max);
-  ImGui::TextUnformatted(lo.c_str());
-  ImGui::SameLine(ImGui::GetStyle().WindowPadding.x + 160.0f * scale - ImGui::CalcTextSize(hi.c_str()).x);
-  ImGui::TextUnformatted(hi.c_str());
+  for (const scene::ColourBar* bar : bars) {
+    if (bar != bars.front()) ImGui::Spacing();
+    ImGui::TextUnformatted(bar->title.c_str());
+    colour_ramp(*bar, ImVec2(160.0f * scale, 12.0f * scale), scale);
+    const std::string lo = format_value(bar->min), hi = format_value(bar->max);
+    ImGui::TextUnformatted(lo.c_str());
+    ImGui::SameLine(ImGui::GetStyle().WindowPadding.x + 160.0f * scale - ImGui::CalcTextSize(hi.c_str()).x);
+    ImGui::TextUnformatted(hi.c_str());
+  }
   ImGui::End();
   return rect;
 }
@@ -426,12 +429,14 @@ void Overlay::draw_labels(const scene::Scene& scene, const std::vector<ImageRect
 }
 
 void Overlay::build_windows(const scene::Scene& scene, const ViewTransform& view) {
-  const scene::ColourBar* bar = scene.colour_bar && scene.colour_bar->stops.size() >= 2 ? &*scene.colour_bar : nullptr;
+  std::vector<const scene::ColourBar*> bars;
+  for (const scene::ColourBar& b : scene.colour_bars)
+    if (b.stops.size() >= 2) bars.push_back(&b);
   if (scene.panel) {
-    panel_window(*scene.panel, bar, scene.plot_area.has_value(), view.viewport);
+    panel_window(*scene.panel, bars, scene.plot_area.has_value(), view.viewport);
     if (scene.panel->plot && scene.plot_area) plot_window(*scene.panel->plot, *scene.plot_area);
-  } else if (bar) {
-    layout_.windows.push_back(colour_bar_window(*bar, ui_scale_));
+  } else if (!bars.empty()) {
+    layout_.windows.push_back(colour_bar_window(bars, ui_scale_));
   }
 }
 

@@ -1,6 +1,6 @@
 // The scene's 2-D parts drawn with Dear ImGui over the 3-D image: the panel (title, rows, legend, colour
-// bar, plot) in the top-right corner fitted to the image's height, the plot in the scene's plot area when
-// it has one, the colour bar in the bottom-right corner when there is no panel; then labels near their
+// bars, plot) in the top-right corner fitted to the image's height, the plot in the scene's plot area when
+// it has one, the colour bars in the bottom-right corner when there is no panel; then labels near their
 // anchors' image positions and the time in a corner of the view, placed so that none covers the drawing,
 // one of those windows or another label (render/label_placement.hpp), each in its colour made readable
 // on the scene's background (core/scene/colour_contrast.hpp). Text is anti-aliased DejaVu Sans (the time
@@ -48,7 +48,7 @@ class Overlay {
   std::vector<ImageRect> place_labels(const scene::Scene& scene, const ViewTransform& view,
                                       const std::vector<ImageRect>& windows);
   void draw_labels(const scene::Scene& scene, const std::vector<ImageRect>& boxes);
-  void panel_window(const scene::Panel& panel, const scene::ColourBar* bar, bool plot_elsewhere,
+  void panel_window(const scene::Panel& panel, const std::vector<const scene::ColourBar*>& bars, bool plot_elsewhere,
                     const PixelRect& viewport);
   void plot_window(const scene::Plot& plot, const scene::Viewport& area);
   void plot_box(const scene::Plot& plot, std::optional<float> box_height);

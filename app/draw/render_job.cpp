@@ -55,7 +55,7 @@ RenderSettings check_options(const RenderRequest& r, const RenderSpec& from_case
     s.scene.camera.distance = *r.distance;
   }
   s.scene.width_px = s.width, s.scene.height_px = s.height;
-  s.scene.wake_lines = s.scene.particles = r.wake;
+  s.scene.wake = s.scene.particles = r.wake;
   s.scene.veins = r.veins, s.scene.nodes = r.nodes;
   require_positive(r.fps, "--fps");
   if (r.slowdown) require_positive(*r.slowdown, "--slowdown");

@@ -29,7 +29,8 @@ scene::Scene session_scene(const AeroSnapshot& snapshot, const UiState& state, c
                            double aspect, double right) {
   scene::WingSceneOptions o;
   o.field = state.draw.field;
-  o.wake_lines = o.particles = state.draw.wake;
+  o.wake = o.particles = state.draw.wake;
+  o.wake_style = state.draw.wake_style;
   o.wireframe = state.draw.panel_edges;
   o.veins = o.nodes = state.draw.veins;
   o.camera = state.orbit;

@@ -32,6 +32,7 @@ CameraOrbit clamped(CameraOrbit orbit);
 struct DrawOptions {
   WingField field = WingField::DeltaCp;
   bool wake = true;
+  WakeStyle wake_style = WakeStyle::Lines;  // of the lattice wake
   bool panel_edges = true;
   bool veins = true;        // the structure's veins and nodes, when the case has a structure
   bool modes = false;       // the mode-shape view instead of the run
@@ -51,7 +52,7 @@ struct UiState {
 // Applies the keys of a JSON object to `state`: any CaseParameters field by its name ("frequency_hz",
 // "flap_amplitude_deg", ..., "wake": "none" | "prescribed" | "free", "wing": "forced" | "free"), "playing",
 // "time", "beats_per_second", "azimuth_deg", "elevation_deg", "zoom", "field", "wake_visible",
-// "panel_edges", "veins", "modes", "mode", "mode_scale". Throws InputError naming `where` and the key for an
+// "wake_style" ("lines" | "surfaces"), "panel_edges", "veins", "modes", "mode", "mode_scale". Throws InputError naming `where` and the key for an
 // unknown key or a value of the wrong type or range; `state` is unchanged then.
 void apply_settings(UiState& state, const nlohmann::json& settings, const std::string& where);
 

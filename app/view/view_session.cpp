@@ -34,6 +34,7 @@ ViewSession::ViewSession(CaseSpec base, const ViewOptions& options)
   available_ = availability_of(base_);
   state_.parameters = base_parameters_;
   if (base_.render.field) state_.draw.field = *base_.render.field;
+  if (base_.render.wake_style) state_.draw.wake_style = *base_.render.wake_style;
   if (base_.render.camera) state_.orbit = clamped(*base_.render.camera);
   reach_ = wing_reach(spec_);
   runs_.start(spec_);

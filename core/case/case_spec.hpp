@@ -99,6 +99,7 @@ struct TimeSpec {
 // [render]: how `flapsim render` and `flapsim view` show the case where their options do not say otherwise.
 struct RenderSpec {
   std::optional<WingField> field;     // `field`
+  std::optional<WakeStyle> wake_style;  // `wake_style`
   std::optional<CameraOrbit> camera;  // `camera` preset (default "iso"), then `azimuth_deg`,
                                       // `elevation_deg` and `distance` over it; unset if none is given
 };

@@ -27,6 +27,11 @@ WingField parse_wing_field(const std::string& name, const std::string& what) {
   throw InputError(what + ": unknown field '" + name + "'; valid fields: " + joined_names(kWingFieldNames));
 }
 
+WakeStyle parse_wake_style(const std::string& name, const std::string& what) {
+  if (const auto style = value_named(kWakeStyleNames, name)) return *style;
+  throw InputError(what + ": unknown wake style '" + name + "'; valid styles: " + joined_names(kWakeStyleNames));
+}
+
 const std::vector<std::string>& camera_preset_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;

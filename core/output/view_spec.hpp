@@ -20,6 +20,15 @@ inline constexpr EnumNames<WingField, 4> kWingFieldNames{{{"delta_cp", WingField
 // Throws InputError "<what>: unknown field ..." listing the names.
 WingField parse_wing_field(const std::string& name, const std::string& what);
 
+// How the lattice wake is drawn: its ring edges as lines coloured by the mean circulation of the rings
+// either side (the default), or its rings as translucent, lit surfaces coloured by their circulation,
+// with the wake's colour bar.
+enum class WakeStyle { Lines, Surfaces };
+inline constexpr EnumNames<WakeStyle, 2> kWakeStyleNames{{{"lines", WakeStyle::Lines}, {"surfaces", WakeStyle::Surfaces}}};
+
+// Throws InputError "<what>: unknown wake style ..." listing the names.
+WakeStyle parse_wake_style(const std::string& name, const std::string& what);
+
 // Where the camera looks from, about the centre of what it frames: azimuth 0 is from ahead (-x, the way
 // the moth faces), positive towards the right wing (+y); elevation positive from above (+z). The one orbit
 // of `flapsim render`, the figures and the session (which shows it in degrees, with zoom = 1 / distance).

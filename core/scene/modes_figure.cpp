@@ -138,7 +138,7 @@ Scene mode_scene(const FeModel& model, const Mode& mode, double exaggeration, do
   add_mode_shape(scene, model, mode, exaggeration, phase, Vec3::Zero());
   frame_camera(scene, view, geometry_extent(extremes, view), 0.0, 0.0);
   scene.camera.viewport = {0.0, 0.0, 0.7, 1.0};  // the panel takes the rest
-  scene.colour_bar = deflection_bar();
+  scene.colour_bars = {deflection_bar()};
   scene.panel = Panel{"Mode shape: " + model.wing.name,
                       {{"kind", mode.label()},
                        {"frequency", format("%.2f Hz", mode.frequency_hz)},
@@ -176,7 +176,7 @@ Scene modes_figure_scene(const FeModel& model, const std::vector<Mode>& modes) {
     scene.labels.push_back({title_at, mode_title(k, modes[k]), style::text, {0, -6}});
   }
   frame_camera(scene, view, geometry_extent(scene, view), top_room, bottom_room);
-  scene.colour_bar = deflection_bar();
+  scene.colour_bars = {deflection_bar()};
   scene.labels.push_back({scene.camera.target + 0.5 * scene.camera.visible_extent.y() * view.up,
                           "First " + std::to_string(count) + " natural modes (cf. Fig. 3); peak deflection drawn " +
                               format("%.0f mm", exaggeration * 1e3),

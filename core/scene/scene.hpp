@@ -109,7 +109,7 @@ struct Plot {
 };
 
 // A text panel in the image's top-right corner, as wide as the room right of the camera's viewport (when
-// there is some) with the title wrapped to it: a title, name/value rows, a legend, the scene's colour bar
+// there is some) with the title wrapped to it: a title, name/value rows, a legend, the scene's colour bars
 // and a plot. Rows that do not fit the image's height are left out from the last one up.
 struct Panel {
   std::string title;
@@ -126,7 +126,7 @@ struct Scene {
   std::vector<Sphere> spheres;
   std::vector<Label> labels;
   Camera camera;
-  std::optional<ColourBar> colour_bar;
+  std::vector<ColourBar> colour_bars;  // in the panel in order; without a panel, stacked in a corner
   std::optional<Panel> panel;
   // Where the panel's plot goes instead of in the panel, as fractions of the image (its box filling
   // what the plot's title leaves).

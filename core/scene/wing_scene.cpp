@@ -26,7 +26,7 @@ constexpr float vein_px = 1.0f;
 constexpr float node_px = 2.0f;  // small: 61 nodes a wing crowd a wing seen from afar
 constexpr float wake_px = 1.5f;
 constexpr float arrow_px = 2.0f;
-constexpr float wake_quad_alpha = 0.35f;
+constexpr float wake_surface_alpha = 0.45f;  // a sheet behind a sheet still shows
 constexpr double particle_radius = 0.35;  // of the core sigma: cores overlap (1.5 spacings), balls stay apart
 }  // namespace style
 
@@ -116,7 +116,7 @@ void add_wake(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& op
   const Grid g{wing.wake_nodes, wing.wake_rows, wing.n_span};
   auto ring = [&](int i, int j) { return wing.wake_circulation[static_cast<std::size_t>(i) * wing.n_span + j]; };
   auto inside = [&](int i, int j) { return i >= 0 && i < g.rows && j >= 0 && j < g.cols; };
-  if (options.wake_lines)
+  if (options.wake_style == WakeStyle::Lines)
     add_grid_edges(scene, g, style::wake_px, [&](int i0, int j0, int i1, int j1) {
       double sum = 0;
       int n = 0;
@@ -124,8 +124,8 @@ void add_wake(Scene& scene, const WingSnapshot& wing, const WingSceneOptions& op
         if (inside(i, j)) sum += ring(i, j), ++n;
       return wake_map(sum / n);
     });
-  if (options.wake_quads)
-    add_surface(scene, g, [&](int, int, int pi, int pj) { return wake_map(ring(pi, pj)).with_alpha(style::wake_quad_alpha); });
+  else
+    add_surface(scene, g, [&](int, int, int pi, int pj) { return wake_map(ring(pi, pj)).with_alpha(style::wake_surface_alpha); });
 }
 
 bool has_images(const AeroSnapshot& snapshot) {
@@ -209,10 +209,11 @@ std::vector<LegendEntry> legend(const WingSceneOptions& options, const WingScene
   if (structure && options.veins) entries.push_back({K::Line, "veins", style::vein, style::vein_px, Marker::Disc});
   if (structure && options.nodes) entries.push_back({K::Point, "structural nodes", style::node, style::node_px, Marker::Disc});
   const ColourMap wake = ColourMap::diverging(scales.wake);
-  if (options.wake_lines || options.wake_quads) {
-    entries.push_back({K::Line, format("wake circulation −%.3g m²/s", scales.wake), wake(-scales.wake), style::wake_px,
+  if (options.wake) {
+    const K kind = options.wake_style == WakeStyle::Lines ? K::Line : K::Fill;
+    entries.push_back({kind, format("wake circulation −%.3g m²/s", scales.wake), wake(-scales.wake), style::wake_px,
                        Marker::Disc});
-    entries.push_back({K::Line, format("wake circulation +%.3g m²/s", scales.wake), wake(scales.wake), style::wake_px,
+    entries.push_back({kind, format("wake circulation +%.3g m²/s", scales.wake), wake(scales.wake), style::wake_px,
                        Marker::Disc});
   }
   if (particles) {
@@ -303,16 +304,18 @@ Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, 
   const ColourMap wake_map = ColourMap::diverging(scales.wake);
   for (const WingSnapshot& w : snapshot.wings) add_wing(scene, w, options, field_map);
   for (const WingSnapshot& w : snapshot.wings) add_structure(scene, w, options);
-  for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
+  if (options.wake)
+    for (const WingSnapshot& w : snapshot.wings) add_wake(scene, w, options, wake_map);
   const bool particles = options.particles && snapshot.particles.size() > 0;
   if (particles) add_particles(scene, snapshot, particle_map(scales));
   if (options.body) add_body(scene, snapshot);
   Framing framing = scales.framing;
   framing.add(add_annotations(scene, snapshot, options));
 
-  if (options.field != WingField::None) scene.colour_bar = field_map.bar(field_title(options.field));
-  else if (particles) scene.colour_bar = particle_map(scales).bar("particle vorticity |ω| (1/s)");
-  else if (options.wake_lines || options.wake_quads) scene.colour_bar = wake_map.bar("wake circulation Γ (m²/s)");
+  if (options.field != WingField::None) scene.colour_bars.push_back(field_map.bar(field_title(options.field)));
+  else if (particles) scene.colour_bars.push_back(particle_map(scales).bar("particle vorticity |ω| (1/s)"));
+  const bool wake_bar = options.wake && (options.wake_style == WakeStyle::Surfaces || scene.colour_bars.empty());
+  if (wake_bar) scene.colour_bars.push_back(wake_map.bar("wake circulation Γ (m²/s)"));
   scene.time = snapshot.time;
   Viewport viewport;
   if (options.panel) {

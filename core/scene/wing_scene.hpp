@@ -1,8 +1,8 @@
 // The flapping wings and their wake at one step, as the frames of `flapsim render` and the paper's Fig. 5
 // draw them: each wing's surface coloured by a field per panel, its panel wireframe, its veins and
-// structural nodes (with a structure model), the shed wake lattice as lines (and optionally translucent
-// quads) coloured by wake circulation, axes, the freestream arrow, a slim body at the wing root, a colour
-// bar and a panel.
+// structural nodes (with a structure model), the shed wake lattice as lines or as translucent surfaces
+// coloured by wake circulation (WakeStyle), the particle wake's particles, axes, the freestream arrow, a
+// slim body at the wing root, colour bars and a panel.
 //
 // An animation keeps its colour ranges and its camera for every frame (WingSceneScales, from all of
 // them), so colours mean the same throughout and the view does not jump.
@@ -24,8 +24,8 @@ namespace flapsim::scene {
 // What a wing scene draws, Box2D-style: a definition with defaults.
 struct WingSceneOptions {
   WingField field = WingField::DeltaCp;
-  bool wake_lines = true;
-  bool wake_quads = false;  // translucent, one per wake ring
+  bool wake = true;         // the lattice wake, drawn in `wake_style`
+  WakeStyle wake_style = WakeStyle::Lines;
   bool particles = true;    // the particle wake's particles (and their mirror images) as shaded spheres
   bool wireframe = true;    // panel edges
   bool veins = true;        // the structure's beam elements, on a wing that has a structure
@@ -84,11 +84,14 @@ std::vector<double> field_values(const WingSnapshot& wing, WingField field);
 std::string field_title(WingField field);  // the colour bar's title, with the unit
 
 // Per wing: 2 n_chord n_span surface triangles, n_chord (n_span+1) + n_span (n_chord+1) wireframe segments,
-// with a structure one segment per vein and one point per node, (wake_rows+1) n_span + wake_rows (n_span+1)
-// wake segments (each coloured by the mean circulation of the one or two rings it bounds) and
-// 2 wake_rows n_span wake triangles; a sphere of radius 0.35 sigma per particle, and per mirror image of
-// one when the snapshot has image wings, coloured by its core vorticity (ColourMap::bright); then the body,
-// axes and arrow. The colour bar is the wing field's, else the particles', else the wake circulation's.
+// with a structure one segment per vein and one point per node, and its wake: as lines, (wake_rows+1)
+// n_span + wake_rows (n_span+1) segments, each coloured by the mean circulation of the one or two rings it
+// bounds; as surfaces, 2 wake_rows n_span triangles at opacity 0.45, each ring's colour, with smooth corner
+// normals so the renderer's head-light shades the rolled-up sheet. A sphere of radius 0.35 sigma per
+// particle, and per mirror image of one when the snapshot has image wings, coloured by its core vorticity
+// (ColourMap::bright); then the body, axes and arrow. Colour bars: the wing field's, else the particles'
+// (else, for wake lines, the wake circulation's); wake surfaces always add the wake circulation's, fixed
+// by the scales like every range.
 Scene wing_scene(const AeroSnapshot& snapshot, const WingSceneOptions& options, const WingSceneScales& scales);
 
 }  // namespace flapsim::scene

@@ -260,18 +260,22 @@ TEST(CaseErrors, RenderKeys) {
             "the wings and wake), got 0");
   EXPECT_EQ(error_of(kGood + "[render]\nazimuth = 10\n"),
             "/cases/bad.toml:20: [render] unknown key 'azimuth'; expected one of 'azimuth_deg', 'camera', 'distance', "
-            "'elevation_deg', 'field'");
+            "'elevation_deg', 'field', 'wake_style'");
+  EXPECT_EQ(error_of(kGood + "[render]\nwake_style = \"ribbons\"\n"),
+            "/cases/bad.toml:20: [render] wake_style: expected one of 'lines', 'surfaces', got \"ribbons\"");
 }
 
 // docs/case-format.md, [render]: nothing set without the section; the keys over the preset's orbit.
 TEST(CaseErrors, RenderDefaultsAndOverrides) {
   const RenderSpec none = parse_case(kGood, "/cases/good.toml").render;
   EXPECT_FALSE(none.field);
+  EXPECT_FALSE(none.wake_style);
   EXPECT_FALSE(none.camera);
   const RenderSpec r = parse_case(kGood + "[render]\nfield = \"circulation\"\ncamera = \"front_underside\"\n"
-                                          "elevation_deg = -45\ndistance = 1.5\n",
+                                          "elevation_deg = -45\ndistance = 1.5\nwake_style = \"surfaces\"\n",
                                   "/cases/good.toml").render;
   EXPECT_EQ(r.field, WingField::Circulation);
+  EXPECT_EQ(r.wake_style, WakeStyle::Surfaces);
   ASSERT_TRUE(r.camera);
   EXPECT_DOUBLE_EQ(r.camera->azimuth, 25 * M_PI / 180);  // the preset's (docs/rendering.md)
   EXPECT_DOUBLE_EQ(r.camera->elevation, -45 * M_PI / 180);

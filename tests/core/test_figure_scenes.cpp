@@ -84,9 +84,9 @@ TEST(ModeScene, CountsFollowTheModelsElements) {
   EXPECT_EQ(s.triangle_count(), std::size_t(2 * C::quads + C::triangles));
   const int outline = static_cast<int>(model.wing.planform->outline().size());
   EXPECT_EQ(static_cast<int>(s.segments.size()), C::beams + outline);
-  ASSERT_TRUE(s.colour_bar.has_value());
-  EXPECT_DOUBLE_EQ(s.colour_bar->min, -1.0);
-  EXPECT_DOUBLE_EQ(s.colour_bar->max, 1.0);
+  ASSERT_EQ(s.colour_bars.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.colour_bars[0].min, -1.0);
+  EXPECT_DOUBLE_EQ(s.colour_bars[0].max, 1.0);
   ASSERT_TRUE(s.panel.has_value());
   EXPECT_EQ(s.panel->rows[0].second, modes[0].label());
 }

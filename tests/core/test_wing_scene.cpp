@@ -74,14 +74,52 @@ TEST(WingScene, CountsFollowTheLatticeAndTheWake) {
   const int wake = (kWakeRows + 1) * kSpan + kWakeRows * (kSpan + 1);
   EXPECT_EQ(scene.segments.size(), std::size_t(2 * (wireframe + wake)));
 
-  WingSceneOptions quads = bare(WingField::DeltaCp);
-  quads.wake_lines = quads.wireframe = false;
-  quads.wake_quads = true;
-  const Scene q = wing_scene(s, quads, scales_for(s, WingField::DeltaCp));
+  WingSceneOptions surfaces = bare(WingField::DeltaCp);
+  surfaces.wireframe = false;
+  surfaces.wake_style = WakeStyle::Surfaces;
+  const Scene q = wing_scene(s, surfaces, scales_for(s, WingField::DeltaCp));
   EXPECT_EQ(q.triangle_count(), std::size_t(2 * (kChord + kWakeRows) * kSpan * 2));
   EXPECT_TRUE(q.segments.empty());
   for (std::size_t k = 2 * kChord * kSpan * 2 * 3; k < q.triangles.size(); ++k)
-    EXPECT_LT(q.triangles[k].colour.a, 1.0f);  // the wake quads are translucent
+    EXPECT_LT(q.triangles[k].colour.a, 1.0f);  // the wake's surfaces are translucent
+
+  WingSceneOptions none = bare(WingField::DeltaCp);
+  none.wake = false;
+  const Scene n = wing_scene(s, none, scales_for(s, WingField::DeltaCp));
+  EXPECT_EQ(n.segments.size(), std::size_t(2 * wireframe));
+  EXPECT_EQ(n.triangle_count(), std::size_t(2 * kChord * kSpan * 2));
+}
+
+// Each ring of the wake is two triangles of its circulation's colour on the wake's diverging map, with the
+// corner normals of the sheet (unit, normal to a flat sheet); the wake's colour bar comes after the wing
+// field's, over the scales' range, whichever field the wing shows.
+TEST(WingScene, WakeSurfacesAreColouredByTheirRingsWithTheWakesColourBar) {
+  const AeroSnapshot s = two_wing_snapshot();
+  WingSceneScales scales;
+  scales.field = {-0.5, 0.5};
+  scales.wake = 0.4;
+  WingSceneOptions o = bare(WingField::Circulation);
+  o.wake_style = WakeStyle::Surfaces;
+  const Scene scene = wing_scene(s, o, scales);
+  const ColourMap wake = ColourMap::diverging(0.4);
+  const WingSnapshot& right = s.wings[0];
+  const std::size_t first = std::size_t(2 * 2 * kChord * kSpan * 3);  // after both wings' surfaces
+  for (int i = 0; i < kWakeRows; ++i)
+    for (int j = 0; j < kSpan; ++j)
+      for (int v = 0; v < 6; ++v) {
+        const Vertex& vertex = scene.triangles[first + 6 * (i * kSpan + j) + v];
+        EXPECT_TRUE(same(vertex.colour, wake(right.wake_circulation[i * kSpan + j])));
+        EXPECT_FLOAT_EQ(vertex.colour.a, 0.45f);
+        EXPECT_NEAR(vertex.normal.norm(), 1.0, 1e-12);
+      }
+  ASSERT_EQ(scene.colour_bars.size(), 2u);
+  EXPECT_EQ(scene.colour_bars[0].title, field_title(WingField::Circulation));
+  EXPECT_EQ(scene.colour_bars[1].title, "wake circulation Γ (m²/s)");
+  EXPECT_DOUBLE_EQ(scene.colour_bars[1].min, -0.4);
+  EXPECT_DOUBLE_EQ(scene.colour_bars[1].max, 0.4);
+  // Lines: the wake's range is in the legend, and the bar only when the wing is plain.
+  o.wake_style = WakeStyle::Lines;
+  EXPECT_EQ(wing_scene(s, o, scales).colour_bars.size(), 1u);
 }
 
 TEST(WingScene, BodyAxesAndArrowAddToTheWings) {
@@ -145,9 +183,9 @@ TEST(WingScene, PanelsAndWakeLinesAreColouredByTheirCirculation) {
   EXPECT_TRUE(same(scene.segments[wake_start].colour, wake(0.2)));                // leading edge of row 0
   EXPECT_TRUE(same(scene.segments[wake_start + kSpan].colour, wake(0.0)));        // between +0.2 and -0.2: white
   EXPECT_TRUE(same(scene.segments[wake_start + 2 * kSpan].colour, wake(-0.2)));   // the oldest edge
-  ASSERT_TRUE(scene.colour_bar);
-  EXPECT_DOUBLE_EQ(scene.colour_bar->min, -0.5);
-  EXPECT_EQ(scene.colour_bar->title, "circulation Γ (m²/s)");
+  ASSERT_EQ(scene.colour_bars.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.colour_bars[0].min, -0.5);
+  EXPECT_EQ(scene.colour_bars[0].title, "circulation Γ (m²/s)");
 }
 
 TEST(WingScene, ScalesAreFixedOverAnAnimation) {
@@ -363,11 +401,11 @@ TEST(WingScene, ParticlesAndTheirImagesAreSpheresColouredByCoreVorticity) {
     EXPECT_TRUE(same(image.colour, real.colour)) << p;
     EXPECT_EQ(image.centre, Vec3(real.centre.x(), -real.centre.y(), real.centre.z()));
   }
-  ASSERT_TRUE(scene.colour_bar);  // the wing is plain: the bar explains the particles
-  EXPECT_EQ(scene.colour_bar->title, "particle vorticity |ω| (1/s)");
-  EXPECT_NEAR(scene.colour_bar->max, 98.0, 1e-9);
+  ASSERT_EQ(scene.colour_bars.size(), 1u);  // the wing is plain: the bar explains the particles
+  EXPECT_EQ(scene.colour_bars[0].title, "particle vorticity |ω| (1/s)");
+  EXPECT_NEAR(scene.colour_bars[0].max, 98.0, 1e-9);
   // A field on the wing keeps the bar; no particles without the option.
-  EXPECT_EQ(wing_scene(s, bare(WingField::DeltaCp), scales).colour_bar->title, field_title(WingField::DeltaCp));
+  EXPECT_EQ(wing_scene(s, bare(WingField::DeltaCp), scales).colour_bars.at(0).title, field_title(WingField::DeltaCp));
   WingSceneOptions off = bare(WingField::None);
   off.particles = false;
   EXPECT_TRUE(wing_scene(s, off, scales).spheres.empty());

@@ -30,7 +30,7 @@ inline scene::Scene primitives_scene() {
   s.camera.up = {0, 0, 1};
   s.camera.fov_y = 0.6;
   s.camera.viewport = {0.0, 0.0, 0.75, 1.0};
-  s.colour_bar = scene::ColourBar{"pressure (Pa)", -2.5, 4.0, {blue, {1, 1, 1, 1}, red}};
+  s.colour_bars = {scene::ColourBar{"pressure (Pa)", -2.5, 4.0, {blue, {1, 1, 1, 1}, red}}};
   s.time = 0.0125;
   return s;
 }

@@ -1,6 +1,7 @@
 // The shipped demo scripts replayed by `flapsim view --script` at a small size: one frame of each compared
 // with its reference capture, the frame count checked against the script's fps and duration, and a bad
-// script stopping with one line and no output.
+// script stopping with one line and no output. The many-beat wake demo runs its case coarsened, so that
+// it takes seconds, not minutes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -52,6 +53,30 @@ TEST_F(ViewDemo, Flexibility) {
   // The stiffest free wing, 2.5 s into its part.
   const auto stiff = flapsim::test_support::read_png(dir() / "demo/frames/frame_00115.png");
   EXPECT_TRUE(flapsim::test_support::matches_capture(stiff, "demo_flexibility_stiff", gl_line(r.err)));
+}
+
+// The demo's own case, manduca_long.toml (20 beats on a 6 x 12 lattice, 40 steps a beat: minutes), is run
+// by the main job's test; here the same case on a 4 x 6 lattice with 16 steps a beat, two lattice rows
+// and 4 beats, given on the command line, which wins over the script's case. The script is replayed
+// whole: 14 s at 10 frames a second, the playback wrapping to the start after the last beat.
+TEST_F(ViewDemo, WakeOverManyBeats) {
+  std::string coarse = contents(kDemos / ".." / "cases" / "manduca_long.toml");
+  for (const auto& [from, to] : {std::pair{"chordwise = 6", "chordwise = 4"}, std::pair{"spanwise = 12", "spanwise = 6"},
+                                 std::pair{"lattice_rows = 4", "lattice_rows = 2"},
+                                 std::pair{"steps_per_cycle = 40", "steps_per_cycle = 16"},
+                                 std::pair{"cycles = 20", "cycles = 4"}}) {
+    const std::size_t at = coarse.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    coarse.replace(at, std::string(from).size(), to);
+  }
+  std::ofstream(dir() / "manduca_long.toml") << coarse;
+  const Run r = flapsim("view --script '" + (kDemos / "wake_over_many_beats.json").string() +
+                        "' manduca_long.toml --size 480x270 --gl osmesa -o demo");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(frames_in(dir() / "demo/frames"), 140);
+  // 2.6 s in, at 1.5 beats a second: the wake of nearly 4 beats, just before the playback wraps.
+  const auto frame = flapsim::test_support::read_png(dir() / "demo/frames/frame_00026.png");
+  EXPECT_TRUE(flapsim::test_support::matches_capture(frame, "demo_wake_many_beats", gl_line(r.err)));
 }
 
 TEST_F(ViewDemo, ABadScriptStopsWithOneLineAndNoOutput) {

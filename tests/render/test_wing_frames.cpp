@@ -38,9 +38,9 @@ struct Size {
 };
 
 // Step 12 of 17 (three quarters of the beat) of the case run as `flapsim render` runs it, ΔCp on the
-// wings with their veins and structural nodes, the iso camera, the panel with the case's rows and the
-// force history up to the end of the beat with the cursor at step 12.
-scene::Scene mid_run_frame(const Size& size) {
+// wings with their veins and structural nodes, the wake in `style`, the iso camera, the panel with the
+// case's rows and the force history up to the end of the beat with the cursor at step 12.
+scene::Scene mid_run_frame(const Size& size, WakeStyle style = WakeStyle::Lines) {
   CaseSpec spec = coarse_forced_moth();
   const int shown = 12;
   spec.time.steps = 17;
@@ -56,6 +56,7 @@ scene::Scene mid_run_frame(const Size& size) {
   EXPECT_TRUE(frames[shown].wings.front().structure);
   scene::WingSceneOptions options;
   options.width_px = size.width, options.height_px = size.height;
+  options.wake_style = style;
   options.freestream = run.solver().config().freestream.velocity();
   options.panel = scene::Panel{spec.name, case_panel_rows(spec), {}, scene::force_history_plot(summary.rows)};
   options.panel->plot->cursor_x = frames[shown].time;
@@ -64,12 +65,12 @@ scene::Scene mid_run_frame(const Size& size) {
   return scene::wing_scene(frames[shown], options, scaler.scales());
 }
 
-// The scene's 3-D part alone, drawn by the same camera: no label text, time, panel or colour bar.
+// The scene's 3-D part alone, drawn by the same camera: no label text, time, panel or colour bars.
 scene::Scene drawing_of(scene::Scene s) {
   for (scene::Label& l : s.labels) l.text.clear();  // the anchors stay: the depth range is the same
   s.time.reset();
   s.panel.reset();
-  s.colour_bar.reset();
+  s.colour_bars.clear();
   s.plot_area.reset();
   return s;
 }
@@ -182,6 +183,25 @@ TEST_P(WingFrames, MidRunFrameWithPanels) {
   expect_texts_clear(renderer, s, "mid-run frame " + size.name());
 }
 
+// The same frame with the lattice wake as translucent, lit surfaces coloured by each ring's circulation:
+// the panel holds the wing's ΔCp bar and the wake's, over the animation's fixed range.
+TEST(WakeSurfacesFrame, TranslucentRingsWithTheWakesColourBar) {
+  const Size size{640, 360};
+  render::OffscreenRenderer renderer(render::GlBackend::Auto, size.width, size.height, render::kAnimationSamples);
+  const scene::Scene s = mid_run_frame(size, WakeStyle::Surfaces);
+  ASSERT_EQ(s.colour_bars.size(), 2u);
+  EXPECT_EQ(s.colour_bars[1].title, "wake circulation Γ (m²/s)");
+  EXPECT_TRUE(matches_capture(renderer.render(s), "wake_surfaces_moth", renderer.context().description()));
+  expect_texts_clear(renderer, s, "wake surfaces");
+  // The surfaces are what the lines were: the same frame with lines has no translucent triangle.
+  const scene::Scene lines = mid_run_frame(size);
+  const auto translucent = [](const scene::Scene& x) {
+    return std::count_if(x.triangles.begin(), x.triangles.end(), [](const scene::Vertex& v) { return v.colour.a < 1; });
+  };
+  EXPECT_EQ(translucent(lines), 0);
+  EXPECT_GT(translucent(s), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(, WingFrames, ::testing::Values(Size{640, 360}, Size{1280, 720}, Size{2560, 1440}),
                          [](const ::testing::TestParamInfo<Size>& info) { return info.param.name(); });
 
@@ -209,7 +229,7 @@ TEST(ParticleWakeFrame, OnALightAndADarkBackground) {
   scene::WingSceneScaler scaler(options.field);
   scaler.add(last);
   scene::Scene s = scene::wing_scene(last, options, scaler.scales());
-  ASSERT_TRUE(s.colour_bar);
+  ASSERT_EQ(s.colour_bars.size(), 1u);
   ASSERT_FALSE(s.panel);  // the colour bar has its window in the view's bottom-right corner
   EXPECT_TRUE(matches_capture(renderer.render(s), "particle_wake_moth_light", renderer.context().description()));
   expect_texts_clear(renderer, s, "particle wake, light");

@@ -95,7 +95,8 @@ TEST(UiSettings, ApplyNamedKeys) {
   view::UiState s;
   s.parameters = view::parameters_of(flap_case());
   view::apply_settings(s, {{"frequency_hz", 12.5}, {"wake", "prescribed"}, {"playing", true}, {"zoom", 100.0},
-                         {"field", "circulation"}, {"elevation_deg", -120.0}, {"veins", false}},
+                         {"field", "circulation"}, {"elevation_deg", -120.0}, {"veins", false},
+                         {"wake_style", "surfaces"}},
                      "demo.json: actions[0]");
   EXPECT_EQ(s.parameters.frequency_hz, 12.5);
   EXPECT_EQ(s.parameters.wake, WakeModel::prescribed);
@@ -104,6 +105,7 @@ TEST(UiSettings, ApplyNamedKeys) {
   EXPECT_EQ(s.orbit.elevation * kDegPerRad, view::kMinElevationDeg);
   EXPECT_EQ(s.draw.field, WingField::Circulation);
   EXPECT_FALSE(s.draw.veins);
+  EXPECT_EQ(s.draw.wake_style, WakeStyle::Surfaces);
   // settings_of gives back what apply_settings reads.
   view::UiState copy;
   view::apply_settings(copy, view::settings_of(s), "copy");
@@ -120,6 +122,8 @@ TEST(UiSettings, BadKeysLeaveTheStateAlone) {
   EXPECT_NE(input_error([&] { view::apply_settings(s, {{"speed", 4.0}, {"wake", "strong"}}, "w"); }).find("wake"),
             std::string::npos);
   EXPECT_NE(input_error([&] { view::apply_settings(s, {{"playing", 1}}, "p"); }).find("true or false"), std::string::npos);
+  EXPECT_EQ(input_error([&] { view::apply_settings(s, {{"wake_style", "ribbons"}}, "demo.json: actions[1]"); }),
+            "demo.json: actions[1]: wake_style: unknown wake style 'ribbons'; valid styles: lines, surfaces");
   EXPECT_EQ(s.parameters, before.parameters);
 }
 
@@ -266,7 +270,8 @@ TEST(SessionScene, DrawsTheWingAndWakeAsTheStateSays) {
   const AeroSnapshot snap = flat_snapshot();
   view::UiState state;
   const scene::Scene all = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
-  EXPECT_EQ(all.colour_bar->title, scene::field_title(WingField::DeltaCp));
+  ASSERT_EQ(all.colour_bars.size(), 1u);
+  EXPECT_EQ(all.colour_bars[0].title, scene::field_title(WingField::DeltaCp));
   EXPECT_EQ(*all.time, 0.25);
   EXPECT_EQ(all.camera.viewport.left, view::kPanelWidthFraction);  // right of the panels
 
@@ -277,7 +282,8 @@ TEST(SessionScene, DrawsTheWingAndWakeAsTheStateSays) {
   view::apply_settings(state, {{"panel_edges", false}, {"field", "circulation"}}, "test");
   const scene::Scene bare = view::session_scene(snap, state, scales_of(snap), 16.0 / 9);
   EXPECT_EQ(no_wake.segments.size() - bare.segments.size(), 2u * 4 + 3u * 3);  // n_c (n_s + 1) + n_s (n_c + 1)
-  EXPECT_EQ(bare.colour_bar->title, scene::field_title(WingField::Circulation));
+  ASSERT_EQ(bare.colour_bars.size(), 1u);
+  EXPECT_EQ(bare.colour_bars[0].title, scene::field_title(WingField::Circulation));
   EXPECT_EQ(bare.triangle_count(), all.triangle_count());
 }
 

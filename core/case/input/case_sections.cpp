@@ -149,6 +149,7 @@ MotionSpec parse_motion_section(const TomlSection& s, const std::filesystem::pat
 RenderSpec parse_render_section(const TomlSection& s) {
   RenderSpec r;
   r.field = s.optional_choice("field", kWingFieldNames);
+  r.wake_style = s.optional_choice("wake_style", kWakeStyleNames);
   const auto preset = s.optional_choice("camera", camera_preset_names());
   const auto azimuth = s.optional_number("azimuth_deg");
   const auto elevation = s.optional_number("elevation_deg");
