@@ -10,9 +10,8 @@
 namespace flapsim {
 namespace {
 
-// The bounds of docs/case-format.md (Limits): counts before anything is allocated, physical quantities
-// wide enough for any insect, bird or wind-tunnel model and narrow enough that no product of them overflows.
-constexpr int kMaxSteps = 10'000'000;  // a run preallocates its wake, one row a step
+// The bounds of docs/case-format.md (Limits; the step count's, kMaxSteps, is in case_spec.hpp): counts before
+// anything is allocated, physical quantities wide enough for any insect, bird or wind-tunnel model and narrow enough that no product of them overflows.
 constexpr double kMinLength = 1e-6, kMaxLength = 1e3;        // m: span, chord, amplitude, core radius
 constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e4;          // m/s
 constexpr double kMinDensity = 1e-6, kMaxDensity = 1e4;      // kg/m^3
