@@ -25,6 +25,11 @@ void register_render_command(CLI::App& app, Action& action) {
                   "Colour of the wing: " + joined_names(kWingFieldNames) +
                       " (default: the case's [render] field, else delta_cp)")
       ->type_name("FIELD");
+  cmd->add_option("--wake-style", r.wake_style,
+                  "The lattice wake as " + joined_names(kWakeStyleNames, "", " or ") +
+                      " (translucent, coloured by circulation, with its colour bar; default: the case's [render] "
+                      "wake_style, else lines)")
+      ->type_name("STYLE");
   cmd->add_option("--camera", r.camera,
                   "Camera preset: " + name_list(camera_preset_names()) +
                       " (default: the case's [render] camera, else iso)")

@@ -39,7 +39,7 @@ void require_positive(double value, const std::string& option) {
     throw InputError(option + ": expected a positive number, got " + format_number(value));
 }
 
-// The command line's field and camera over the case's [render] section (core/case/case_spec.hpp).
+// The command line's field, wake style and camera over the case's [render] section (core/case/case_spec.hpp).
 RenderSettings check_options(const RenderRequest& r, const RenderSpec& from_case) {
   RenderSettings s;
   const Dimensions size = parse_dimensions(r.size, "--size", "WIDTHxHEIGHT (pixels, e.g. 1280x720)");
@@ -47,6 +47,8 @@ RenderSettings check_options(const RenderRequest& r, const RenderSpec& from_case
   s.width = size.first, s.height = size.second;
   s.backend = render::parse_gl_backend(r.gl, "--gl");
   s.scene.field = r.field ? parse_wing_field(*r.field, "--field") : from_case.field.value_or(s.scene.field);
+  s.scene.wake_style =
+      r.wake_style ? parse_wake_style(*r.wake_style, "--wake-style") : from_case.wake_style.value_or(s.scene.wake_style);
   s.scene.camera = r.camera ? camera_preset(*r.camera, "--camera") : from_case.camera.value_or(s.scene.camera);
   if (r.azimuth_deg) s.scene.camera.azimuth = *r.azimuth_deg * kRadPerDeg;
   if (r.elevation_deg) s.scene.camera.elevation = *r.elevation_deg * kRadPerDeg;

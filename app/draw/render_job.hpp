@@ -16,6 +16,7 @@ struct RenderRequest {
   std::string size = "1280x720";     // WIDTHxHEIGHT, pixels
   // Unset: the case's [render] section, else delta_cp and the "iso" preset at distance 1.
   std::optional<std::string> field;   // kWingFieldNames (core/output/view_spec.hpp)
+  std::optional<std::string> wake_style;  // kWakeStyleNames: the lattice wake as lines or surfaces
   std::optional<std::string> camera;  // camera_preset_names()
   std::optional<double> azimuth_deg, elevation_deg;  // over the preset's
   std::optional<double> distance;     // times the distance that frames the wings and the wake's bulk

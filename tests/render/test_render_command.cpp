@@ -66,16 +66,20 @@ TEST_F(RenderCommand, VideoBesideTheFrames) {
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
 }
 
-// The case's [render] section sets the camera and field (docs/case-format.md); the command line wins over it.
+// The case's [render] section sets the camera, field and wake style (docs/case-format.md); the command line
+// wins over it.
 TEST_F(RenderCommand, TheCaseSetsTheViewAndOptionsWin) {
   std::ofstream(dir() / "moth.toml") << kCoarseMoth;
-  std::ofstream(dir() / "top.toml") << kCoarseMoth << "[render]\ncamera = \"top\"\nfield = \"circulation\"\n";
+  std::ofstream(dir() / "top.toml") << kCoarseMoth
+                                    << "[render]\ncamera = \"top\"\nfield = \"circulation\"\nwake_style = \"surfaces\"\n";
   const std::string common = " --cycles 0.05 --size 160x90 --gl osmesa -q --no-panels";
   auto frame = [&](const std::string& out) { return contents(dir() / out / "frames/frame_00002.png"); };
   ASSERT_EQ(flapsim("render moth.toml -o default" + common).status, 0);
-  ASSERT_EQ(flapsim("render moth.toml -o options --camera top --field circulation" + common).status, 0);
+  ASSERT_EQ(flapsim("render moth.toml -o options --camera top --field circulation --wake-style surfaces" + common).status, 0);
+  ASSERT_EQ(flapsim("render moth.toml -o lines --camera top --field circulation" + common).status, 0);
   ASSERT_EQ(flapsim("render top.toml -o case" + common).status, 0);
-  ASSERT_EQ(flapsim("render top.toml -o overridden --camera iso --field delta_cp" + common).status, 0);
+  ASSERT_EQ(flapsim("render top.toml -o overridden --camera iso --field delta_cp --wake-style lines" + common).status, 0);
+  EXPECT_NE(frame("options"), frame("lines"));  // the wake's surfaces are drawn
   EXPECT_EQ(frame("case"), frame("options"));
   EXPECT_NE(frame("case"), frame("default"));
   EXPECT_EQ(frame("overridden"), frame("default"));
@@ -90,6 +94,8 @@ TEST_F(RenderCommand, BadOptionsStopWithOneLineAndNoOutput) {
   const Case cases[] = {
       {"--field pressure", "flapsim: error: --field: unknown field 'pressure'; valid fields: delta_cp, circulation, "
                            "deflection, none\n"},
+      {"--wake-style ribbons", "flapsim: error: --wake-style: unknown wake style 'ribbons'; valid styles: lines, "
+                               "surfaces\n"},
       {"--camera below", "flapsim: error: --camera: unknown camera preset 'below'; valid presets: iso, "
                          "front_underside, top, side, front\n"},
       {"--size 0x90", "flapsim: error: --size: expected WIDTHxHEIGHT"},
