@@ -27,6 +27,7 @@ struct RunArgs {
   RunJobOptions job;
   int steps = 0;        // 0: the case's
   bool vtk = false;     // convert snapshots.bin into vtk/ after the run
+  bool vtk_ascii = false;  // ... as ASCII instead of binary (implies vtk)
   bool plot = true;     // wing_beat.png for a root-angle motion
   RunBudget budget;     // --max-memory
 };
@@ -43,7 +44,8 @@ void add_wing_beat_plot(const StagedOutput& out, const CaseRun& run, RunSummary&
   write_summary_json(out.file("summary.json"), summary);
 }
 
-int run(const RunArgs& args) {
+int run(RunArgs args) {
+  args.vtk = args.vtk || args.vtk_ascii;
   if (args.vtk && !args.job.snapshots)
     throw InputError("--vtk: the VTK files are made from snapshots.bin, which --no-snapshots turns off");
   CaseSpec spec = load_case(args.case_file);
@@ -61,9 +63,10 @@ int run(const RunArgs& args) {
     const bool plottable = summary.rows.size() >= 2 && last_period_steps(case_run.spec()) >= 2;  // else warned
     if (args.plot && summary.wing_beat && plottable) add_wing_beat_plot(out, case_run, summary);
     if (args.vtk) {
-      write_vtk_series(out.file("snapshots.bin"), out);
+      const VtkEncoding encoding = args.vtk_ascii ? VtkEncoding::Ascii : VtkEncoding::Binary;
+      write_vtk_series(out.file("snapshots.bin"), out, encoding);
       if (!case_run.spec().wing.model.empty())
-        write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"));
+        write_vtp(structure_mesh(load_wing_model(case_run.spec().wing.model)), out.file("vtk/structure.vtp"), encoding);
     }
   }
   out.commit();
@@ -88,7 +91,8 @@ void register_run_command(CLI::App& app, Action& action) {
   cmd->add_flag("!--no-snapshots", args.job.snapshots, "Do not write snapshots.bin");
   cmd->add_flag("!--no-plot", args.plot, "Do not draw wing_beat.png (root-angle motions)");
   add_max_memory_option(*cmd, args.budget);
-  cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one .vtp per step, run.pvd)");
+  cmd->add_flag("--vtk", args.vtk, "Also write ParaView files into DIR/vtk/ (one binary .vtp per step, run.pvd)");
+  cmd->add_flag("--vtk-ascii", args.vtk_ascii, "The same as --vtk with the .vtp files written as ASCII");
   // Testing aid (tests/app): the loads of step N are made NaN, as a blow-up would make them.
   cmd->add_option("--fault-step", args.job.fault_step)->group("");
   cmd->callback([&action] { action = [] { return run(args); }; });

@@ -4,7 +4,7 @@
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/geometry/lattice.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/scene/mesh_figure.hpp"
 

@@ -18,7 +18,7 @@
 #include "core/case/case_run.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/geometry/lattice.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/mass_properties.hpp"
 #include "core/output/force_row.hpp"
 #include "core/scene/force_history.hpp"
@@ -77,7 +77,7 @@ scene::Scene moth_three_beat_frame(bool overlay) {
   }
   scene::Scene s = scene::wing_scene(snapshot, options, scaler.scales());
   if (!overlay) {
-    s.colour_bar.reset();
+    s.colour_bars.clear();
     s.time.reset();
     s.labels.clear();
   }

@@ -4,6 +4,7 @@
 #include "core/case/input/structure_section.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/output/wing_model_files.hpp"
 #include "core/structure/mesh_refinement.hpp"
@@ -38,6 +39,19 @@ StructureOptions modes_job_options(const ModesJob& job) {
   if (job.skin) options.skin = job.skin;
   if (job.stiffness_factor) options.stiffness_factor = job.stiffness_factor;
   if (job.dofs) options.dofs = *job.dofs;
+  return options;
+}
+
+StructureOptions case_structure_options(const CaseSpec& spec) {
+  StructureOptions options;
+  if (spec.structure) {
+    options = *spec.structure;
+    options.model = options.model_or_moth();
+  } else if (!spec.wing.model.empty()) {
+    options.model = spec.wing.model;
+  } else {
+    throw InputError(spec.file.string(), 0, "no wing model: give [structure] model, or [wing] planform = \"moth\"");
+  }
   return options;
 }
 

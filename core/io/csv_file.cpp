@@ -1,8 +1,10 @@
 #include "core/io/csv_file.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "core/common/errors.hpp"
+#include "core/io/csv_number.hpp"
 
 namespace flapsim {
 
@@ -35,7 +37,8 @@ void CsvFile::field(long value) {
 
 void CsvFile::field(double value) {
   separate();
-  std::fprintf(out_, "%.10g", value);
+  const std::string text = csv_float(value);
+  std::fwrite(text.data(), 1, text.size(), out_);
 }
 
 void CsvFile::end_row() {

@@ -19,7 +19,7 @@ class CsvFile {
   // The next field of the current row (a comma before all but the first).
   void field(std::string_view text);
   void field(long value);
-  void field(double value);  // "%.10g": the same inputs give the same bytes
+  void field(double value);  // csv_float (core/io/csv_number.hpp): a float, read back to the same double
   void end_row();
   // Writes out the rows so far; std::runtime_error "<file>: cannot write" if that fails.
   void flush();

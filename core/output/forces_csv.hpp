@@ -14,7 +14,7 @@ class ForcesCsvWriter {
   // Creates (truncates) `file` and writes the header; throws InputError naming the file if it cannot.
   explicit ForcesCsvWriter(const std::filesystem::path& file);
 
-  // Numbers with 10 significant digits ("%.10g"): the same inputs give the same bytes.
+  // step an integer, every other column a float in its shortest exact form (core/io/csv_number.hpp).
   void write(const ForceRow& row);
 
  private:

@@ -40,6 +40,20 @@ std::pair<nlohmann::ordered_json, nlohmann::ordered_json> statistics(std::size_t
 
 }  // namespace
 
+nlohmann::ordered_json summary_units() {
+  nlohmann::ordered_json u = {{"wall_time_s", "s"},     {"dt", "s"},
+                              {"period", "s"},          {"speed", "m/s"},
+                              {"frequency", "Hz"},      {"reduced_frequency", "1 (pi frequency mean_chord / speed)"},
+                              {"dynamic_pressure", "Pa"}, {"area", "m^2"},
+                              {"mean_chord", "m"},      {"viscosity", "m^2/s"},
+                              {"tree_theta", "1"},      {"total_vorticity", "m^3/s"},
+                              {"vorticity_drift", "m^3/s"}, {"linear_impulse", "m^4/s"},
+                              {"impulse_change", "m^4/s"}};
+  for (std::size_t c = 2; c < ForceRow::kColumns; ++c) u[std::string(ForceRow::kHeader[c])] = ForceRow::kUnits[c];
+  for (const auto& [field, unit] : wing_beat_units()) u[field] = unit;
+  return u;
+}
+
 nlohmann::ordered_json summary_json(const RunSummary& run) {
   using json = nlohmann::ordered_json;
   json j;
@@ -54,9 +68,14 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   j["dt"] = run.dt;
   j["period"] = std::isfinite(run.period) ? json(run.period) : json(nullptr);
   j["loads"] = {{"model", run.loads_model}, {"leading_edge", run.leading_edge}};
+  const auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  j["speed"] = run.speed;
+  j["frequency"] = optional(run.frequency_hz);
+  j["reduced_frequency"] = optional(run.reduced_frequency);
   const auto axis = [](const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); };  // no -0
   j["reference"] = {{"dynamic_pressure", run.dynamic_pressure},
                     {"area", run.reference_area},
+                    {"mean_chord", run.mean_chord},
                     {"moment_point", "the origin of {i}: the root hinge"},
                     {"lift_axis", axis(run.axes.lift)},
                     {"drag_axis", axis(run.axes.drag)},
@@ -90,6 +109,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run) {
   if (run.wing_beat) j["wing_beat"] = wing_beat_json(*run.wing_beat);
   if (run.particle_wake) j["particle_wake"] = particle_wake_json(*run.particle_wake);
   j["outputs"] = run.outputs;
+  j["units"] = summary_units();
   return j;
 }
 

@@ -234,7 +234,7 @@ TEST_F(Cli, RunWritesForcesSnapshotsAndSummary) {
   const auto rows = lines_of(read_all(out / "forces.csv"));
   ASSERT_EQ(rows.size(), 13u);  // the header and steps 0..11
   EXPECT_EQ(rows[0], "step,t,Fx,Fy,Fz,Mx,My,Mz,L,D,Y,CL,CD,CY,power");
-  EXPECT_EQ(rows[1].rfind("0,0,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[1].rfind("0,0.0,", 0), 0u) << rows[1];  // step an integer, t a float
   EXPECT_EQ(rows[12].rfind("11,0.171875,", 0), 0u) << rows[12];  // t = 11 / (8 Hz x 8 steps a cycle)
   for (const auto& row : rows) EXPECT_EQ(std::count(row.begin(), row.end(), ','), 14) << row;
 
@@ -396,6 +396,58 @@ TEST_F(Cli, RunVtkWritesAFramePerStepWithTheRun) {
   EXPECT_FALSE(fs::exists(out / "vtk" / "structure.vtp"));  // a rectangle has no structural model
   const std::string pvd = read_all(out / "vtk" / "run.pvd");
   EXPECT_EQ(std::count(pvd.begin(), pvd.end(), '\n'), 5 + 2 * 4) << pvd;  // 5 lines of XML around 2 per step
+  EXPECT_NE(read_all(out / "vtk" / "frame_00003.vtp").find("<AppendedData encoding=\"raw\">"), std::string::npos);
+}
+
+TEST_F(Cli, RunVtkAsciiWritesTheFramesAsText) {
+  const fs::path case_file = write("tiny.toml", kTiny), out = dir() / "ascii_run";
+  const Result r = flapsim("run '" + case_file.string() + "' -q --steps 2 --vtk-ascii -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file : {"frame_00001.vtp", "wake_00001.vtp"}) {
+    const std::string vtp = read_all(out / "vtk" / file);
+    EXPECT_EQ(vtp.find("AppendedData"), std::string::npos) << file;
+    EXPECT_NE(vtp.find("format=\"ascii\""), std::string::npos) << file;
+  }
+}
+
+// `flapsim sweep` (docs/sweeps.md): the table, the cases and the plot, a run again that runs nothing, and a bad
+// sweep refused in one line with nothing written.
+TEST_F(Cli, SweepWritesATableTheCasesAndAPlotAndRunsNothingTwice) {
+  write("tiny.toml", kTiny);
+  write("sweep.toml", "case = \"tiny.toml\"\nplot = [\"mean_Fz\", \"reduced_frequency\"]\n[vary]\n"
+                      "flow.speed = [4.0, 5.0, 6.0]\nmotion.frequency_hz = [8.0, 10.0]\n");
+  const Result r = flapsim("sweep sweep.toml -o swept --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "sweep.toml: 6 cases (6 run now, 0 finished before), 0 failed -> swept\n");
+  EXPECT_EQ(lines_of(r.err).size(), FLAPSIM_HAS_RENDER ? 6u : 7u) << r.err;  // a line a case (and no sweep.png)
+  const auto rows = lines_of(read_all(dir() / "swept" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[0].rfind("case,flow.speed,motion.frequency_hz,status,speed,frequency,reduced_frequency,", 0), 0u);
+  EXPECT_EQ(rows[4].rfind("003,5,10,ok,5.0,10.0,", 0), 0u) << rows[4];
+  for (const char* file : {"sweep.json", "cases/005/forces.csv", "cases/005/summary.json"})
+    EXPECT_TRUE(fs::exists(dir() / "swept" / file)) << file;
+  EXPECT_EQ(fs::exists(dir() / "swept" / "sweep.png"), bool(FLAPSIM_HAS_RENDER));  // drawn with Cairo
+  EXPECT_FALSE(fs::exists(dir() / "swept" / "cases" / "005" / "snapshots.bin"));
+  const Result again = flapsim("sweep sweep.toml -o swept -q");
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(again.out + again.err, "");
+  EXPECT_EQ(lines_of(read_all(dir() / "swept" / "sweep.csv")), rows);
+}
+
+TEST_F(Cli, ABadSweepExitsTwoInOneLineWritingNothing) {
+  write("tiny.toml", kTiny);
+  for (const std::string& vary : {std::string("[vary]\n"), std::string("[vary]\nflow.speed = [4.0, 0.0]\n"),
+                                  std::string("mode = \"zip\"\n[vary]\nflow.speed = [4.0]\nlattice.spanwise = [2, 3]\n"),
+                                  std::string("[vary]\nflow.sped = [4.0]\n")}) {
+    SCOPED_TRACE(vary);
+    write("sweep.toml", "case = \"tiny.toml\"\n" + vary);
+    const Result r = flapsim("sweep sweep.toml -o swept");
+    EXPECT_EQ(r.status, 2);
+    const auto err = lines_of(r.err);
+    ASSERT_EQ(err.size(), 1u) << r.err;
+    EXPECT_EQ(err[0].rfind("flapsim: error: sweep.toml:", 0), 0u) << err[0];
+    expect_no_output_besides({"tiny.toml", "sweep.toml"});
+  }
 }
 
 // kTiny with the particle wake: one lattice row, so the rows shed from step 2 on are particles.
@@ -426,7 +478,11 @@ TEST_F(Cli, ParticleWakeRunReportsItsParticlesInTheSnapshotsSummaryAndVtk) {
   EXPECT_EQ(p["impulse_change"]["last_step"], 11);
   for (const char* v : {"total_vorticity", "vorticity_drift", "linear_impulse"}) EXPECT_EQ(p[v].size(), 3u) << v;
   EXPECT_GT(p["pair_evaluations"].get<double>(), 0.0);
-  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_00011.vtp"));
+  EXPECT_EQ(j["speed"], 5.0);  // the case's fields and units beside the particle wake's
+  EXPECT_EQ(j["units"]["linear_impulse"], "m^4/s");
+  const std::string particles = read_all(out / "vtk" / "particles_00011.vtp");
+  EXPECT_NE(particles.find("<AppendedData encoding=\"raw\">"), std::string::npos);  // binary, as the other files
+  EXPECT_NE(particles.find("Name=\"TimeValue\""), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "vtk" / "particles_00000.vtp"));  // no particles yet at the start
 }
 

@@ -7,7 +7,7 @@
 
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/structure/mode_tracking.hpp"
 #include "core/structure/stiffness_calibration.hpp"
 #include "tests/core/test_structure_models.hpp"

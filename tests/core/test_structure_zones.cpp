@@ -10,7 +10,7 @@
 
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/model/zone_definitions.hpp"
 #include "core/structure/fe_model.hpp"
 #include "core/structure/mesh_refinement.hpp"

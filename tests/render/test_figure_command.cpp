@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/staged_output.hpp"
+#include "core/io/shipped_data.hpp"
 #include "tests/render/command_test.hpp"
 #include "tests/render/image_compare.hpp"
 #include "tests/support/small_flap_case.hpp"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/case/input/wing_model_file.hpp"
+#include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
 #include "core/structure/parameter_names.hpp"
 #include "core/structure/stiffness_calibration.hpp"
