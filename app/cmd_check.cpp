@@ -47,6 +47,17 @@ std::string motion_text(const MotionSpec& m) {
   return "?";
 }
 
+std::string shape_text(const WingSpec& w) {
+  return w.sections ? std::to_string(w.sections->sections().size()) + " sections"
+                    : std::string(name_of(kPlanformNames, w.planform));
+}
+
+// One of several wings: "hind at (0.1, 0, 0) m, left, rectangle, heave, 1 Hz, ...".
+std::string wing_text(const WingSpec& w, const MotionSpec& m) {
+  return w.name + " at (" + g(w.root.x()) + ", " + g(w.root.y()) + ", " + g(w.root.z()) + ") m, " +
+         (w.left ? "left, " : "") + shape_text(w) + ", " + motion_text(m);
+}
+
 int check(const std::string& case_file, const RunBudget& budget) {
   const CaseRun run(load_case(case_file), budget);  // validates what `run` would, the solver's settings too
   const CaseSpec& spec = run.spec();
@@ -57,15 +68,14 @@ int check(const std::string& case_file, const RunBudget& budget) {
   const std::string dir = safe_file_name(spec.name);
   std::printf("output    %s\n", dir.empty() ? "none but -o DIR: the case's name makes no directory name"
                                              : ("out/" + dir + " (unless -o DIR)").c_str());
-  const std::string shape = w.sections ? std::to_string(w.sections->sections().size()) + " sections"
-                                       : std::string(name_of(kPlanformNames, w.planform));
+  const std::string shape = shape_text(w);
   std::printf("planform  %s, %s, span %s m per wing, root chord %s m, area %s m^2 (all wings)%s\n", shape.c_str(),
               w.symmetric ? "symmetric pair" : "one wing", g(model.planform.span()).c_str(),
               g(model.planform.chord(0.0)).c_str(), g(model.reference_area()).c_str(),
               w.camber.flat() ? "" : ", cambered");
   std::printf("lattice   %d x %d panels per wing (%s x %s), %d in all\n", spec.lattice.n_chord, spec.lattice.n_span,
               name_of(kSpacingNames, spec.lattice.chordwise), name_of(kSpacingNames, spec.lattice.spanwise),
-              model.lattice.panels() * model.wings);
+              model.lattice.panels() * model.wings * spec.wing_count());
   std::printf("flow      U %s m/s, rho %s kg/m^3, alpha %s deg, beta %s deg\n", g(spec.flow.speed).c_str(),
               g(spec.flow.density).c_str(), g(spec.flow.alpha * kDegPerRad).c_str(),
               g(spec.flow.beta * kDegPerRad).c_str());
@@ -74,6 +84,10 @@ int check(const std::string& case_file, const RunBudget& budget) {
   std::printf("loads     %s, leading edge %s\n", loads_model_name(run.solver().config().loads),
               leading_edge_name(*run.solver().config().leading_edge));
   std::printf("motion    %s\n", motion_text(spec.motion).c_str());
+  if (!spec.more_wings.empty()) {
+    std::printf("wing      %s\n", wing_text(spec.wing, spec.motion).c_str());
+    for (const CaseWing& other : spec.more_wings) std::printf("wing      %s\n", wing_text(other.wing, other.motion).c_str());
+  }
   std::printf("wake      %s\n", wake_name(spec.wake.model));
   if (spec.wake.model != WakeModel::none) {
     const AeroConfig& c = run.solver().config();

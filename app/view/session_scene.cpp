@@ -11,15 +11,17 @@ constexpr int kReachSamples = 32;
 
 scene::Bounds wing_reach(const CaseSpec& spec) {
   const CaseModel model = build_case_model(spec);
-  const double period = model.motion->period();
-  const int samples = std::isfinite(period) ? kReachSamples : 1;
   scene::Bounds b;
-  for (int k = 0; k < samples; ++k) {
-    const WingPose pose = model.motion->pose(std::isfinite(period) ? period * k / samples : 0.0);
-    for (const Vec3& r_a : model.lattice.corners) {
-      const Vec3 p = pose.origin + pose.T_ia * r_a;
-      b.add(p);
-      if (spec.wing.symmetric) b.add(Vec3(p.x(), -p.y(), p.z()));
+  for (const AeroWing& wing : model.aero_wings()) {
+    const double period = wing.motion->period();
+    const int samples = std::isfinite(period) ? kReachSamples : 1;
+    for (int k = 0; k < samples; ++k) {
+      const WingPose pose = wing.motion->pose(std::isfinite(period) ? period * k / samples : 0.0);
+      for (const Vec3& r_a : wing.lattice.corners) {
+        const Vec3 p = pose.origin + pose.T_ia * r_a;
+        b.add(p);
+        if (spec.wing.symmetric) b.add(Vec3(p.x(), -p.y(), p.z()));
+      }
     }
   }
   return b;

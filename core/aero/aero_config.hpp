@@ -60,6 +60,9 @@ struct AeroWing {
   std::string name;
   Lattice lattice;                       // undeformed, in wing axes {a}
   std::shared_ptr<const Motion> motion;  // pose of {a} in {i} and the shape change (twist) in {a}
+  bool mirrored = false;                 // the lattice is a right wing's mirror image (a left wing): its rings
+                                         // wind the other way, so its ring strengths and Delta Cp have the
+                                         // opposite sign; snapshots give them in the right wing's sense
 };
 std::string wing_label(const AeroWing& wing, int index);  // for messages: "wing 2 'hind'" (index from 0)
 

@@ -825,12 +825,19 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
     for (std::size_t n = 0; n < o.corners.size(); ++n) o.corners[n] = M * ws.lattice.corners[n];
     o.circulation = ws.circulation;
     o.delta_cp = ws.delta_cp;
+    const bool mirrored = config_.wings[w].mirrored;  // a left wing's rings wind the other way
+    if (mirrored) {
+      for (double& g : o.circulation) g = -g;
+      for (double& p : o.delta_cp) p = -p;
+    }
     const int cols1 = s.n_span + 1, first = s.n_chord * cols1;
     o.wake_nodes.resize((s.wake_rows + 1) * cols1);
     for (std::size_t n = 0; n < o.wake_nodes.size(); ++n)
       o.wake_nodes[n] = M * Vec3(s.x[first + n], s.y[first + n], s.z[first + n]);
     const auto wake = s.gamma.begin() + s.n_chord * s.n_span;
     o.wake_circulation.assign(wake, wake + s.wake_rows * s.n_span);
+    if (mirrored)
+      for (double& g : o.wake_circulation) g = -g;
     o.strip_suction.resize(ws.strip_suction.size());
     for (std::size_t j = 0; j < ws.strip_suction.size(); ++j) o.strip_suction[j] = M * ws.strip_suction[j];
     o.loads = image ? solution_.image_loads[w] : ws.loads;

@@ -16,10 +16,9 @@ Lattice placed(const Lattice& l, const WingPose& pose) {
   return out;
 }
 
-
 }  // namespace
 
-void check_wings_apart(const AeroConfig& c) {
+std::optional<WingOverlap> find_wing_overlap(const AeroConfig& c) {
   std::vector<Lattice> lattices;
   for (const AeroWing& w : c.wings) {
     if (!w.motion) throw InputError("[aero] " + wing_label(w, static_cast<int>(lattices.size())), 0, "has no motion");
@@ -31,15 +30,19 @@ void check_wings_apart(const AeroConfig& c) {
           std::min(default_core_radius(c.wings[a].lattice), default_core_radius(c.wings[b].lattice));
       if (const auto o = find_overlap(lattices[a], lattices[b], tolerance)) {
         const Vec3& p = o->point;
-        throw InputError("[aero] wings", 0,
-                         wing_label(c.wings[a], static_cast<int>(a)) + " and " +
-                             wing_label(c.wings[b], static_cast<int>(b)) + " overlap at t = " +
-                             format_number(c.start_time) +
-                             " s: " + panel_label(lattices[a], o->panel_a) + " of the first meets " +
-                             panel_label(lattices[b], o->panel_b) + " of the second near (" + format_number(p.x()) +
-                             ", " + format_number(p.y()) + ", " + format_number(p.z()) + ") m");
+        return WingOverlap{static_cast<int>(a), static_cast<int>(b),
+                           wing_label(c.wings[a], static_cast<int>(a)) + " and " +
+                               wing_label(c.wings[b], static_cast<int>(b)) + " overlap at t = " +
+                               format_number(c.start_time) + " s: " + panel_label(lattices[a], o->panel_a) +
+                               " of the first meets " + panel_label(lattices[b], o->panel_b) + " of the second near (" +
+                               format_number(p.x()) + ", " + format_number(p.y()) + ", " + format_number(p.z()) + ") m"};
       }
     }
+  return std::nullopt;
+}
+
+void check_wings_apart(const AeroConfig& c) {
+  if (const auto overlap = find_wing_overlap(c)) throw InputError("[aero] wings", 0, overlap->what);
 }
 
 }  // namespace flapsim

@@ -4,6 +4,7 @@
 
 #include "core/case/input/wing_model_file.hpp"
 #include "core/common/errors.hpp"
+#include "core/kinematics/placed_motion.hpp"
 
 namespace flapsim {
 namespace {
@@ -47,20 +48,55 @@ std::shared_ptr<const Motion> make_motion(const MotionSpec& m, const Planform& p
   throw std::logic_error("unknown motion kind");
 }
 
-}  // namespace
+// One wing's planform, lattice and motion in its own axes, as the single [wing] form has them.
+struct WingGeometry {
+  Planform planform;
+  Lattice lattice;
+  std::shared_ptr<const Motion> motion;
+};
 
-CaseModel build_case_model(const CaseSpec& spec) {
-  const std::optional<SectionedWing>& sections = spec.wing.sections;
-  Planform planform = sections ? sections->planform() : make_planform(spec.wing);
+WingGeometry wing_geometry(const CaseSpec& spec, const WingSpec& wing, const MotionSpec& motion_spec) {
+  const std::optional<SectionedWing>& sections = wing.sections;
+  Planform planform = sections ? sections->planform() : make_planform(wing);
   Lattice lattice = [&] {
     try {
-      return sections ? make_lattice(*sections, spec.lattice) : make_lattice(planform, spec.lattice, spec.wing.camber);
+      return sections ? make_lattice(*sections, spec.lattice) : make_lattice(planform, spec.lattice, wing.camber);
     } catch (const InputError& e) {  // the lattice knows its section, not the file
       throw InputError(spec.file.string(), 0, e.what());
     }
   }();
-  auto motion = make_motion(spec.motion, planform, spec.coupling.condition == WingCondition::Forced);
-  return CaseModel{std::move(planform), std::move(lattice), std::move(motion), spec.wing.wings()};
+  auto motion = make_motion(motion_spec, planform, spec.coupling.condition == WingCondition::Forced);
+  return WingGeometry{std::move(planform), std::move(lattice), std::move(motion)};
+}
+
+// A wing at its place in the case: its motion placed at its root, a left wing's lattice mirrored (a wing
+// at the origin, on the right, as the single [wing] form has it, stays as it is).
+AeroWing placed_wing(const WingSpec& w, WingGeometry g) {
+  if (w.root == Vec3::Zero() && !w.left) return AeroWing{w.name, std::move(g.lattice), std::move(g.motion)};
+  auto motion = std::make_shared<PlacedMotion>(std::move(g.motion), w.root, w.left);
+  return AeroWing{w.name, w.left ? mirror_lattice(g.lattice) : std::move(g.lattice), std::move(motion), w.left};
+}
+
+}  // namespace
+
+CaseModel build_case_model(const CaseSpec& spec) {
+  WingGeometry first = wing_geometry(spec, spec.wing, spec.motion);
+  Planform planform = first.planform;
+  AeroWing placed = placed_wing(spec.wing, std::move(first));
+  CaseModel model{std::move(placed.name), std::move(planform), std::move(placed.lattice), std::move(placed.motion),
+                  spec.wing.wings(), placed.mirrored, {}, 0.0};
+  for (const CaseWing& w : spec.more_wings) {
+    WingGeometry g = wing_geometry(spec, w.wing, w.motion);
+    model.more_area += w.wing.wings() * g.planform.area();
+    model.more_wings.push_back(placed_wing(w.wing, std::move(g)));
+  }
+  return model;
+}
+
+std::vector<AeroWing> CaseModel::aero_wings() const {
+  std::vector<AeroWing> all{AeroWing{name, lattice, motion, first_mirrored}};
+  all.insert(all.end(), more_wings.begin(), more_wings.end());
+  return all;
 }
 
 }  // namespace flapsim

@@ -1,11 +1,13 @@
 #include "core/case/case_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
 
 #include "core/aero/reference_speed.hpp"
+#include "core/aero/wing_overlap.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/case/run_recorder.hpp"
 #include "core/case/structure_snapshot.hpp"
@@ -22,7 +24,7 @@ namespace flapsim {
 
 AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   AeroConfig c;
-  c.wings = {AeroWing{"right", model.lattice, model.motion}};
+  c.wings = model.aero_wings();
   c.symmetric = spec.wing.symmetric;
   c.freestream = {spec.flow.speed, spec.flow.alpha, spec.flow.beta};
   c.density = spec.flow.density;
@@ -31,6 +33,7 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   c.wake = spec.wake.model;
   c.shed_fraction = spec.wake.shed_fraction;
   c.core_radius = default_core_radius(model.lattice);
+  for (const AeroWing& w : model.more_wings) c.core_radius = std::min(c.core_radius, default_core_radius(w.lattice));
   c.wake_core_radius = spec.wake.core_radius;  // 0: the solver's default
   c.lattice_rows = spec.wake.lattice_rows;
   c.viscosity = spec.wake.viscosity;
@@ -61,11 +64,20 @@ CaseModel model_within_budget(const CaseSpec& spec, const RunBudget& budget) {
   return build_case_model(spec);
 }
 
+// Several wings must not overlap where they start: named at the later wing's [[wing]] table.
+void require_wings_apart(const CaseSpec& spec, const AeroConfig& config) {
+  const auto overlap = find_wing_overlap(config);
+  if (!overlap) return;
+  const int k = overlap->second;
+  throw InputError((k == 0 ? spec.wing : spec.more_wings[k - 1].wing).where + ": " + overlap->what);
+}
+
 }  // namespace
 
 CaseRun::CaseRun(CaseSpec spec, const RunBudget& budget)
     : spec_(std::move(spec)), model_(model_within_budget(spec_, budget)) {
   AeroConfig config = aero_config(spec_, model_);  // its errors name the file already
+  require_wings_apart(spec_, config);
   try {
     solver_ = std::make_unique<AeroSolver>(std::move(config));
     if (spec_.structure) {

@@ -38,6 +38,11 @@ inline constexpr EnumNames<PlanformKind, 3> kPlanformNames{
 
 // [wing]: a named planform, or sections (taper, sweep, dihedral, twist) that replace it; either with a camber line.
 struct WingSpec {
+  // A [[wing]] table's own keys (docs/case-format.md, Several wings); the single [wing] is "right" at the origin.
+  std::string name = "right";    // `name`: unique among the case's wings
+  Vec3 root = Vec3::Zero();      // `root`: the root hinge in body axes, m
+  bool left = false;             // `side = "left"`: the mirror image (y -> -y) of the right wing the keys describe
+  std::string where;             // "<file>:<line>: [wing[n]] name", for the checks made once the wings are placed
   PlanformKind planform = PlanformKind::Rectangle;
   double span = 0.0;             // m: tip to tip of the pair when symmetric, else root to tip of the one wing
   double chord = 0.0;            // root chord, m (rectangle, ellipse)
@@ -120,19 +125,29 @@ struct RenderSpec {
                                       // `elevation_deg` and `distance` over it; unset if none is given
 };
 
+// One wing and its motion: [wing] with [motion], or one [[wing]] table with its [wing.motion].
+struct CaseWing {
+  WingSpec wing;
+  MotionSpec motion;
+};
+
 struct CaseSpec {
   std::string name;            // `name`, or the file's stem
   std::filesystem::path file;  // the CASE.toml read
   FlowSpec flow;
-  WingSpec wing;
-  LatticeSpec lattice;  // [lattice]: panels per wing
+  WingSpec wing;        // the only wing, or the first [[wing]] table
+  LatticeSpec lattice;  // [lattice]: panels per wing, every wing alike
   LoadsSpec loads;
-  MotionSpec motion;
+  MotionSpec motion;    // `wing`'s; [time] cycles and steps_per_cycle, hover and wing_beat.csv follow it
+  std::vector<CaseWing> more_wings;  // the [[wing]] tables after the first, in file order: each sees every
+                                     // other wing and wake; all symmetric or all one-sided
   WakeSpec wake;
   TimeSpec time;
   std::optional<StructureOptions> structure;  // [structure] (core/structure/structure_options.hpp), if given
   CouplingOptions coupling;                   // [coupling]; needs [structure] (core/coupling/coupling_options.hpp)
   RenderSpec render;                          // [render]
+
+  int wing_count() const { return 1 + static_cast<int>(more_wings.size()); }  // not counting mirror images
 };
 
 // Reads and validates a case (core/case/input/case_parser.cpp). Throws InputError "<file>:<line>: [section]

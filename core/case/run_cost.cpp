@@ -23,6 +23,8 @@ constexpr std::uint64_t kDouble = sizeof(double), kVec3 = 3 * sizeof(double);
 // and factorized again (AeroSolver refactorizes when it does): a flapping pair moves against its mirror
 // image, a prescribed twist or a free wing deforms the lattice.
 bool refactorizes_every_step(const CaseSpec& spec) {
+  for (const CaseWing& w : spec.more_wings)  // wings moving against each other
+    if (w.motion.periodic() || spec.motion.periodic()) return true;
   if (spec.motion.kind != MotionKind::RootAngles) return false;
   return spec.wing.symmetric || spec.motion.angles.twist || spec.coupling.condition == WingCondition::Free;
 }
@@ -56,7 +58,8 @@ ParticleCount particle_count(const CaseSpec& spec, const Planform* planform) {
   const double R = w.removal_distance > 0 ? w.removal_distance : 2 * std::hypot(s, root_chord);
   const auto pieces = [h](double length) { return std::max(1.0, std::round(length / h)); };
   ParticleCount c;
-  c.per_step = ns * pieces(s / ns) + (ns + 1) * pieces(step_length);  // a mirror image makes none
+  // Every wing taken as the first; a mirror image makes none.
+  c.per_step = spec.wing_count() * (ns * pieces(s / ns) + (ns + 1) * pieces(step_length));
   const double steps = static_cast<double>(spec.time.steps);
   c.lifetime = static_cast<std::uint64_t>(std::max(1.0, std::min(R / step_length - w.lattice_rows, steps)));
   c.first = static_cast<std::uint64_t>(w.lattice_rows);
@@ -66,10 +69,12 @@ ParticleCount particle_count(const CaseSpec& spec, const Planform* planform) {
 }  // namespace
 
 RunCost estimate_run_cost(const CaseSpec& spec, const Planform* planform) {
-  const std::uint64_t nc = spec.lattice.n_chord, ns = spec.lattice.n_span, steps = spec.time.steps;
+  // Several wings ([[wing]] tables) count as one with their panels, nodes and segments side by side.
+  const std::uint64_t wings = spec.wing_count();
+  const std::uint64_t nc = spec.lattice.n_chord, ns = wings * spec.lattice.n_span, steps = spec.time.steps;
   const std::uint64_t panels = nc * ns;
-  const std::uint64_t corners = (nc + 1) * (ns + 1);
-  const std::uint64_t bound_segments = (nc + 1) * ns + nc * (ns + 1);
+  const std::uint64_t corners = (nc + 1) * (ns + wings);
+  const std::uint64_t bound_segments = (nc + 1) * ns + nc * (ns + wings);
   const double images = spec.wing.symmetric ? 2.0 : 1.0;  // the mirror image doubles every evaluation
   const bool wake = spec.wake.model != WakeModel::none;
   const bool particles = spec.wake.model == WakeModel::particles;
@@ -83,7 +88,7 @@ RunCost estimate_run_cost(const CaseSpec& spec, const Planform* planform) {
   // AeroSolver: the influence matrix and its LU factors, the sheet of bound and wake nodes (11 arrays), its
   // ring strengths, the targets and velocities of the largest evaluation, the wing's own arrays, the step
   // history; the run keeps one force and one wing-beat row a step (~ 0.5 KiB together).
-  const std::uint64_t sheet_nodes = (nc + wake_rows + 1) * (ns + 1);
+  const std::uint64_t sheet_nodes = (nc + wake_rows + 1) * (ns + wings);
   cost.influence_bytes = 2 * panels * panels * kDouble;
   const std::uint64_t targets = std::max({panels, sheet_nodes, bound_segments});
   cost.memory_bytes = cost.influence_bytes + 11 * sheet_nodes * kDouble + (nc + wake_rows) * ns * kDouble +
@@ -100,8 +105,8 @@ RunCost estimate_run_cost(const CaseSpec& spec, const Planform* planform) {
   const double bound = static_cast<double>(bound_segments);
   const auto step_time = [&](std::uint64_t k) {  // step k: k shed rows behind the wing (at most lattice_rows)
     const double rows = static_cast<double>(wake ? std::min(k, lattice_rows) : 0);
-    const double wake_segments = rows * static_cast<double>(2 * ns + 1);
-    const double wake_nodes = wake ? (rows + 1) * static_cast<double>(ns + 1) : 0.0;
+    const double wake_segments = rows * static_cast<double>(2 * ns + wings);
+    const double wake_nodes = wake ? (rows + 1) * static_cast<double>(ns + wings) : 0.0;
     double evaluations = n * wake_segments * images;                              // the wake at the control points
     if (free_wake) evaluations += wake_nodes * (wake_segments + bound) * images;  // the wake convected
     // The tree sums of the particle wake: its particles' velocities and gradients from themselves and their

@@ -119,4 +119,11 @@ void update_lattice_geometry(Lattice& lat) {
   }
 }
 
+Lattice mirror_lattice(const Lattice& lattice) {
+  Lattice out = lattice;
+  for (Vec3& c : out.corners) c.y() = -c.y();
+  update_lattice_geometry(out);
+  return out;
+}
+
 }  // namespace flapsim

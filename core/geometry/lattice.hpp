@@ -64,6 +64,11 @@ Lattice make_lattice(const Planform& planform, const LatticeSpec& spec, const Ca
 // a station.
 Lattice make_lattice(const SectionedWing& wing, const LatticeSpec& spec);
 
+// The lattice reflected in y = 0 of {a}: a left wing's from its right wing's. Its normals point the other
+// way (a reflection reverses the corners' winding), so its ring strengths have the opposite sign of the
+// right wing's; positions, velocities and forces are the exact mirror images.
+Lattice mirror_lattice(const Lattice& lattice);
+
 // Recomputes ring corners, control points, normals and areas from `corners` (after a deformation).
 void update_lattice_geometry(Lattice& lattice);
 

@@ -144,12 +144,28 @@ struct BadInput {
   std::string csv;            // written as k.csv beside the case if not empty
   std::string kinematics;     // written as k.toml beside the case if not empty
   const char* error_file;     // "case" or "k.csv"
-  const char* message;        // the rest of the line, after "<file>:<line>: "
+  std::string message;        // the rest of the line, after "<file>:<line>: " ("<case>": the case file)
 };
 
 std::vector<BadInput> bad_inputs() {
   const std::string root_angles_csv = "kind = \"root_angles\"\nfrequency_hz = 8.0\ncsv = \"k.csv\"";
+  // kTiny's wing pair as two [[wing]] tables, named `a` and `b`, at the same place; kTiny's motion is b's.
+  const auto two_wings = [](const std::string& a, const std::string& b) {
+    return "[lattice]\nchordwise = 2\nspanwise = 3\n[[wing]]\nname = \"" + a +
+           "\"\nspan = 0.4\nchord = 0.1\nsymmetric = true\nmotion = {kind = \"heave\", frequency_hz = 8.0, "
+           "amplitude = 0.01}\n[[wing]]\nname = \"" + b + "\"\nspan = 0.4\nchord = 0.1\nsymmetric = true\n[wing.motion]";
+  };
+  const std::string wing_and_motion = "[wing]\nspan = 0.4\nchord = 0.1\nsymmetric = true\n[lattice]\nchordwise = 2\nspanwise = 3\n[motion]";
   return {
+      {"wing_names", wing_and_motion, two_wings("a", "a"), "", "", "case",
+       "[wing[2]] name: \"a\" is already the name of a wing (<case>:9: [wing[1]] name)"},
+      {"wings_overlap", wing_and_motion, two_wings("a", "b"), "", "", "case",
+       // Coincident: wing 2's first control point (3/4 of the first 0.05 m panel, mid-span of the first 0.2 / 3
+       // m strip) lies on wing 1's first panel.
+       "[wing[2]] name: wing 1 'a' and wing 2 'b' overlap at t = 0 s: panel (chordwise 1, spanwise 1) of the first "
+       "meets panel (chordwise 1, spanwise 1) of the second near (0.0375, 0.0333333, 0) m"},
+      {"wing_tables_and_motion", "[wing]\n", "[[wing]]\nname = \"a\"\n", "", "", "case",
+       "motion: with [[wing]] tables each wing has its own [wing.motion]; remove [motion]"},
       {"unknown_key", "alpha_deg", "alpah_deg", "", "", "case", "[flow] unknown key 'alpah_deg' (did you mean 'alpha_deg'?)"},
       {"missing_key", "chord = 0.1\n", "", "", "", "case", "[wing] chord: missing required key (expected a number in [1e-06, 1000], m)"},
       {"wrong_type", "speed = 5.0", "speed = \"fast\"", "", "", "case", "[flow] speed: expected a number, got the string \"fast\""},
@@ -217,7 +233,9 @@ TEST_F(Cli, EveryBadInputKindExitsTwoWithOneLineAndNoOutput) {
       const std::string prefix = "flapsim: error: " + error_file + ":";
       EXPECT_EQ(lines[0].rfind(prefix, 0), 0u) << lines[0];
       const std::string tail = lines[0].substr(std::min(lines[0].size(), lines[0].find(": ", prefix.size()) + 2));
-      EXPECT_EQ(tail, bad.message) << lines[0];
+      std::string message = bad.message;
+      if (const auto at = message.find("<case>"); at != std::string::npos) message.replace(at, 6, case_file.string());
+      EXPECT_EQ(tail, message) << lines[0];
       expect_no_output_besides(inputs);  // no out/, no staging directory
     }
     for (const auto& f : inputs) fs::remove(dir() / f);

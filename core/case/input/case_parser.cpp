@@ -7,6 +7,34 @@
 #include "core/common/errors.hpp"
 
 namespace flapsim {
+namespace {
+
+// [[wing]] tables: the first becomes c.wing and c.motion, the others c.more_wings. Names are unique; all
+// wings are symmetric or none is (a mirror image is the solver's per run; a one-sided wing beside a
+// symmetric one is written as an explicit side = "left" wing); [motion] belongs inside each table.
+void parse_wing_tables(const TomlSection& top, const std::filesystem::path& dir, CaseSpec& c) {
+  if (top.has("motion"))
+    top.fail("motion", "with [[wing]] tables each wing has its own [wing.motion]; remove [motion]");
+  const std::vector<TomlSection> tables = top.tables_or_empty("wing");
+  if (tables.empty()) top.fail("wing", "expected [wing] or at least one [[wing]] table");
+  std::vector<CaseWing> wings;
+  for (const TomlSection& t : tables) {
+    CaseWing w = parse_wing_table(t, dir);
+    for (const CaseWing& other : wings)
+      if (other.wing.name == w.wing.name)
+        t.fail("name", "\"" + w.wing.name + "\" is already the name of a wing (" + other.wing.where + ")");
+    if (!wings.empty() && w.wing.symmetric != wings.front().wing.symmetric)
+      t.fail("symmetric", "expected the first wing's " + std::string(wings.front().wing.symmetric ? "true" : "false") +
+                              ": all wings are symmetric or none is (give a one-sided wing's mirror image as a "
+                              "side = \"left\" wing)");
+    wings.push_back(std::move(w));
+  }
+  c.wing = std::move(wings.front().wing);
+  c.motion = std::move(wings.front().motion);
+  c.more_wings.assign(std::make_move_iterator(wings.begin() + 1), std::make_move_iterator(wings.end()));
+}
+
+}  // namespace
 
 CaseSpec parse_case(std::string_view text, const std::filesystem::path& file, const CaseOverrides& overrides) {
   toml::table root = parse_toml_text(text, file.string());
@@ -25,18 +53,27 @@ CaseSpec parse_case(std::string_view text, const std::filesystem::path& file, co
 
   const TomlSection flow = top.table("flow");
   c.flow = parse_flow_section(flow);
-  c.wing = parse_wing_section(top.table("wing"), dir);
+  if (top.has("wing") && !top.is_table("wing")) {
+    parse_wing_tables(top, dir, c);
+  } else {
+    c.wing = parse_wing_section(top.table("wing"), dir);
+    if (auto motion = top.optional_table("motion")) c.motion = parse_motion_section(*motion, dir);
+  }
   if (c.wing.symmetric && c.flow.beta != 0)
     flow.fail("beta_deg", "a mirror-symmetric pair needs zero sideslip ([wing] symmetric = true)");
   if (auto lattice = top.optional_table("lattice")) c.lattice = parse_lattice_section(*lattice);
   if (auto loads = top.optional_table("loads")) c.loads = parse_loads_section(*loads);
-  if (auto motion = top.optional_table("motion")) c.motion = parse_motion_section(*motion, dir);
   if (c.flow.speed == 0 && c.flow.reference_speed == 0 && !c.motion.periodic())
     flow.fail("speed", "0 (hover) needs a flapping wing, whose mean tip speed scales the coefficients, or "
                        "[flow] reference_speed");
   if (auto wake = top.optional_table("wake")) c.wake = parse_wake_section(*wake);
   c.time = parse_time_section(top.table("time"), c.motion);
-  if (auto structure = top.optional_table("structure")) c.structure = parse_structure_section(*structure, dir);
+  if (auto structure = top.optional_table("structure")) {
+    if (c.wing_count() > 1 || c.wing.left)
+      top.fail("structure", "needs a single right wing (a structure and its coupling belong to one wing), the case has " +
+                                (c.wing.left ? std::string("a side = \"left\" wing") : std::to_string(c.wing_count()) + " [[wing]] tables"));
+    c.structure = parse_structure_section(*structure, dir);
+  }
   if (auto coupling = top.optional_table("coupling")) {
     if (!c.structure) top.fail("coupling", "needs a [structure] section: the wing's finite-element model");
     c.coupling = parse_coupling_section(*coupling);

@@ -1,5 +1,7 @@
 #include "core/case/input/case_sections.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "core/case/input/kinematics_file.hpp"
@@ -17,6 +19,8 @@ constexpr double kMinSpeed = 1e-6, kMaxSpeed = 1e4;          // m/s
 constexpr double kMinDensity = 1e-6, kMaxDensity = 1e4;      // kg/m^3
 constexpr double kMinStep = 1e-9, kMaxStep = 1e6;            // s
 constexpr double kMaxViscosity = 1.0;                         // m^2/s, kinematic (glycerine: 1e-3)
+
+constexpr EnumNames<bool, 2> kWingSideNames{{{"right", false}, {"left", true}}};
 
 // [flow] speed: 0 (hover) or within the speed bounds.
 double speed_or_hover(const TomlSection& s) {
@@ -151,6 +155,34 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
     w.chord = s.in_range("chord", "m", kMinLength, kMaxLength);
   }
   s.reject_unknown_keys();
+  return w;
+}
+
+CaseWing parse_wing_table(const TomlSection& s, const std::filesystem::path& case_dir) {
+  CaseWing w;
+  const std::optional<std::string> name = s.optional_string("name");
+  if (!name) s.fail("name", "missing required key (expected the wing's name)");
+  const bool plain = !name->empty() && name->size() <= 64 &&
+                     std::all_of(name->begin(), name->end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '_' || ch == '-'; });
+  if (!plain) s.fail("name", "expected 1 to 64 letters, digits, '_' or '-' (it names the wing in wings.csv), got \"" + *name + "\"");
+  const std::optional<bool> left = s.optional_choice("side", kWingSideNames);
+  Vec3 root = Vec3::Zero();
+  if (s.has("root")) {
+    const std::vector<double> xyz = s.numbers_or_empty("root", 3);
+    if (xyz.size() != 3) s.fail("root", "expected [x, y, z] in m (body axes)");
+    for (int k = 0; k < 3; ++k) {
+      if (!(std::abs(xyz[k]) <= kMaxLength))
+        s.fail("root", "expected coordinates in [" + format_number(-kMaxLength) + ", " + format_number(kMaxLength) + "] m, got " + format_number(xyz[k]));
+      root[k] = xyz[k];
+    }
+  }
+  if (auto motion = s.optional_table("motion")) w.motion = parse_motion_section(*motion, case_dir);
+  w.wing = parse_wing_section(s, case_dir);
+  w.wing.name = *name;
+  w.wing.root = root;
+  w.wing.left = left.value_or(false);
+  w.wing.where = s.where("name");
+  if (w.wing.left && w.wing.symmetric) s.fail("side", "a symmetric wing has both sides; remove side or symmetric");
   return w;
 }
 

@@ -13,6 +13,8 @@ namespace flapsim {
 
 FlowSpec parse_flow_section(const TomlSection& flow);
 WingSpec parse_wing_section(const TomlSection& wing, const std::filesystem::path& case_dir);
+// One [[wing]] table: `name`, `root`, `side`, its [wing.motion] and the keys of [wing].
+CaseWing parse_wing_table(const TomlSection& wing, const std::filesystem::path& case_dir);
 LatticeSpec parse_lattice_section(const TomlSection& lattice);
 LoadsSpec parse_loads_section(const TomlSection& loads);
 MotionSpec parse_motion_section(const TomlSection& motion, const std::filesystem::path& case_dir);
