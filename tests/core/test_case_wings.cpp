@@ -3,11 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/case/case_run.hpp"
+#include "core/io/csv_table.hpp"
 #include "core/io/shipped_data.hpp"
+#include "core/io/staged_output.hpp"
+#include "core/output/snapshot_file.hpp"
 #include "tests/core/test_case_files.hpp"
 
 namespace flapsim {
@@ -133,18 +139,40 @@ TEST(CaseWings, TheLeftWingsSnapshotShowsCirculationInTheRightWingsSense) {
   });
 }
 
-TEST(CaseWings, TheShippedTandemCaseRunsEveryWing) {
+TEST(CaseWings, TheShippedTandemCaseWritesEveryWing) {
+  // assets/cases/tandem_flap.toml, three steps: forces.csv the total, wings.csv and summary.json's `wings`
+  // each of the four wings (two pairs), snapshots.bin all four, each wing's rows adding up to the total.
   CaseSpec spec = load_case(asset_path("cases/tandem_flap.toml"));
   ASSERT_EQ(spec.wing_count(), 2);
   spec.time.steps = 3;
-  int steps = 0;
-  run_steps(spec, [&](const CaseStep& s) {
-    EXPECT_EQ(s.snapshot.wings.size(), 4u);  // fore, hind and their mirror images
-    for (const WingSnapshot& w : s.snapshot.wings) EXPECT_TRUE(w.loads.force_i.allFinite()) << w.name;
-    ++steps;
-    return true;
-  });
-  EXPECT_EQ(steps, 3);
+  testing::ScratchDir dir;
+  {
+    StagedOutput out(dir.path() / "run");
+    CaseRun(spec).run(out, CaseRunOptions{});
+    out.commit();
+  }
+  const std::vector<std::string> names = {"fore", "hind", "fore (mirror)", "hind (mirror)"};
+  const CsvTable forces = CsvTable::read((dir.path() / "run/forces.csv").string());
+  const CsvTable wings = CsvTable::read((dir.path() / "run/wings.csv").string());
+  ASSERT_EQ(forces.rows(), 3u);
+  ASSERT_EQ(wings.rows(), 4 * forces.rows());
+  for (std::size_t r = 0; r < forces.rows(); ++r)
+    for (const char* c : {"Fx", "Fz", "My"}) {
+      double sum = 0, size = 0;
+      for (std::size_t w = 0; w < 4; ++w) {
+        EXPECT_EQ(wings.text(4 * r + w, "wing"), names[w]);
+        sum += wings.number(4 * r + w, c), size += std::abs(wings.number(4 * r + w, c));
+      }
+      EXPECT_NEAR(sum, forces.number(r, c), 1e-9 * size) << c << ", step " << r;
+      EXPECT_GT(size, 0) << c << ", step " << r;
+    }
+  const auto summary = nlohmann::json::parse(std::ifstream(dir.path() / "run/summary.json"));
+  ASSERT_EQ(summary["wings"].size(), 4u);
+  for (std::size_t w = 0; w < 4; ++w) EXPECT_EQ(summary["wings"][w]["name"], names[w]);
+  const SnapshotReader frames(dir.path() / "run/snapshots.bin");
+  ASSERT_EQ(frames.frames(), 3u);
+  EXPECT_EQ(frames.metadata()["wings"].size(), 4u);
+  EXPECT_NE(frames.frame(2).find("wing3.corners"), nullptr);
 }
 
 // Bad input: one line naming the file, line and key.
