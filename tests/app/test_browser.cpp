@@ -24,7 +24,7 @@ using nlohmann::json;
 namespace flapsim::test_support {
 namespace {
 
-constexpr auto kRunTimeout = std::chrono::seconds(30);
+constexpr auto kRunTimeout = kRunWait;
 
 // The page's frame as {frame, run} once the img shows frame `id` or a later one, fully loaded; null before.
 std::string frame_shown(const std::string& id) {
@@ -78,7 +78,7 @@ std::string settled_frame(const ViewProcess& view, const std::string& step,
   const json s = view.wait_status([&](const json& s) { return s["run"]["state"] == "finished" && until(s); });
   if (s.is_null()) {
     const json last = view.status();
-    throw step_failure(step, "not within 30 s; flapsim's /status: run " + last["run"].dump() + ", settings " +
+    throw step_failure(step, "not within " + std::to_string(kRunWait.count()) + " s; flapsim's /status: run " + last["run"].dump() + ", settings " +
                                  last["settings"].dump());
   }
   const std::string finished = std::to_string(s["run"]["generation"].get<int>()) + ":finished:";

@@ -101,7 +101,8 @@ nlohmann::json ViewProcess::status() const {
 }
 
 nlohmann::json ViewProcess::wait_status(const std::function<bool(const nlohmann::json&)>& until) const {
-  for (int k = 0; k < 300; ++k) {
+  const auto deadline = std::chrono::steady_clock::now() + kRunWait;
+  while (std::chrono::steady_clock::now() < deadline) {
     const nlohmann::json s = status();
     if (s.contains("run") && until(s)) return s;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

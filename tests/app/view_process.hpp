@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -30,6 +31,10 @@ struct SliderDrag {
 };
 constexpr double kDraggedSpeed = 9.0;  // m/s
 
+// How long a test waits for a session's run: the tiny case runs in about a second on an idle machine, but a
+// browser test under a load of 12 on 2 cores once took more than 30 s.
+constexpr std::chrono::seconds kRunWait{90};
+
 class ViewProcess {
  public:
   // Starts `flapsim view flap.toml --port 0 --size 320x180 --gl osmesa` with `case_toml` as flap.toml (the
@@ -46,9 +51,9 @@ class ViewProcess {
   httplib::Client client() const;  // 10 s read timeout
   std::string with_token(const std::string& path) const;
   nlohmann::json status() const;  // GET /status, or null
-  // Waits up to 30 s for a /status that satisfies `until`; it, or null.
+  // Waits up to kRunWait for a /status that satisfies `until`; it, or null.
   nlohmann::json wait_status(const std::function<bool(const nlohmann::json&)>& until) const;
-  // Waits until the session's run of `generation` has finished; false after 30 s.
+  // Waits until the session's run of `generation` has finished; false after kRunWait.
   bool finished(int generation) const;
   // The session's latest frame (GET /frame?after=0): its number (0: none) and run label (X-Run).
   struct Frame {
