@@ -6,11 +6,15 @@
 
 #include <fcntl.h>
 #include <pty.h>
+#include <sched.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -170,18 +174,30 @@ TEST_F(Signals, WhatAKilledRunLeftIsReportedAndCleanedByTheNextRun) {
   EXPECT_EQ(lines_of(contents(dir() / "out/forces.csv")).size(), 41u);
 }
 
+// forkpty(), in a root that has pseudo-terminals. A chroot that binds /dev without its /dev/pts mount (as the
+// fresh-Debian check does) has none: as root this process then mounts a devpts instance of its own in a
+// mount namespace of its own, which nothing outside it sees.
+pid_t fork_on_a_terminal(int& terminal) {
+  const pid_t pid = forkpty(&terminal, nullptr, nullptr, nullptr);
+  if (pid >= 0 || errno != ENODEV || geteuid() != 0) return pid;
+  if (unshare(CLONE_NEWNS) != 0 || mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
+      mount("devpts", "/dev/pts", "devpts", 0, "newinstance,ptmxmode=0666") != 0)
+    return -1;
+  return forkpty(&terminal, nullptr, nullptr, nullptr);
+}
+
 // On a terminal (a pseudo-terminal here) `flapsim run` draws its bar in place: "\r", the bar, "\033[K".
 TEST_F(Signals, ATerminalGetsAProgressBar) {
   std::ofstream(dir() / "long.toml") << kLongCase;
   int terminal = -1;
-  const pid_t pid = forkpty(&terminal, nullptr, nullptr, nullptr);
+  const pid_t pid = fork_on_a_terminal(terminal);
   if (pid == 0) {
     if (chdir(dir().c_str()) != 0) _exit(127);
     execl(FLAPSIM_BINARY, FLAPSIM_BINARY, "run", "long.toml", "-o", "out", "--steps", "4000", "--no-snapshots",
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  ASSERT_GT(pid, 0);
+  ASSERT_GT(pid, 0) << "no pseudo-terminal: " << std::strerror(errno);
   std::string seen;
   char buffer[4096];
   for (ssize_t n; (n = read(terminal, buffer, sizeof buffer)) > 0;) seen.append(buffer, n);  // EIO once it exits
