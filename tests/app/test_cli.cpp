@@ -436,7 +436,7 @@ TEST_F(Cli, SweepWritesATableTheCasesAndAPlotAndRunsNothingTwice) {
 
 TEST_F(Cli, ABadSweepExitsTwoInOneLineWritingNothing) {
   write("tiny.toml", kTiny);
-  for (const std::string& vary : {std::string("[vary]\n"), std::string("[vary]\nflow.speed = [4.0, 0.0]\n"),
+  for (const std::string& vary : {std::string("[vary]\n"), std::string("[vary]\nflow.speed = [4.0, -1.0]\n"),
                                   std::string("mode = \"zip\"\n[vary]\nflow.speed = [4.0]\nlattice.spanwise = [2, 3]\n"),
                                   std::string("[vary]\nflow.sped = [4.0]\n")}) {
     SCOPED_TRACE(vary);

@@ -39,7 +39,7 @@ TEST(CaseOverrides, MakeTheSectionsOnTheirPath) {
 
 TEST(CaseOverrides, TheCaseRulesNameTheOverride) {
   EXPECT_EQ(input_error([] { with(toml::table{{"flow.speed", -1.0}}); }),
-            "/cases/plate.toml: override flow.speed: expected a number in [1e-06, 10000] (m/s), got -1");
+            "/cases/plate.toml: override flow.speed: expected a number in [0, 10000] (m/s; 0: hover), got -1");
   EXPECT_EQ(input_error([] { with(toml::table{{"flow.speed", "fast"}}); }),
             "/cases/plate.toml: override flow.speed: expected a number, got the string \"fast\"");
   EXPECT_EQ(input_error([] { with(toml::table{{"lattice.spanwise", 2.5}}); }),
@@ -59,9 +59,9 @@ TEST(CaseOverrides, TheCaseLimitsBoundAnOverride) {
   EXPECT_EQ(file_error("steps = 4", "steps = 20000000"),
             "/cases/plate.toml:9: [time] steps: expected an integer in [1, 10000000], got 20000000");
   EXPECT_EQ(input_error([] { with(toml::table{{"flow.speed", 1e5}}); }),
-            "/cases/plate.toml: override flow.speed: expected a number in [1e-06, 10000] (m/s), got 100000");
+            "/cases/plate.toml: override flow.speed: expected a number in [0, 10000] (m/s; 0: hover), got 100000");
   EXPECT_EQ(file_error("speed = 3.0", "speed = 1e5"),
-            "/cases/plate.toml:3: [flow] speed: expected a number in [1e-06, 10000] (m/s), got 100000");
+            "/cases/plate.toml:3: [flow] speed: expected a number in [0, 10000] (m/s; 0: hover), got 100000");
   EXPECT_EQ(input_error([] { with(toml::table{{"lattice.spanwise", 5000}}); }),
             "/cases/plate.toml: override lattice.spanwise: expected an integer in [1, 1000], got 5000");
   EXPECT_EQ(input_error([] { with(toml::table{{"wake.model", "particles"}, {"wake.viscosity", 2.0}}); }),

@@ -157,7 +157,7 @@ TEST_F(SweepJobTest, ABadValueNamesTheSweepAndTheCaseAndWritesNothing) {
   std::ofstream(sweep_file()) << "case = \"tiny.toml\"\n[vary]\nflow.speed = [4.0, -1.0]\n";
   EXPECT_EQ(input_error([&] { sweep("out", 1); }),
             sweep_file().string() + ":3: [vary]: case 001 (flow.speed = -1): " + (dir() / "tiny.toml").string() +
-                ": override flow.speed: expected a number in [1e-06, 10000] (m/s), got -1");
+                ": override flow.speed: expected a number in [0, 10000] (m/s; 0: hover), got -1");
   std::ofstream(sweep_file()) << "case = \"tiny.toml\"\n[vary]\nflow.sped = [4.0]\n";
   EXPECT_NE(input_error([&] { sweep("out", 1); }).find("override flow.sped: unknown key 'sped' (did you mean 'speed'?)"),
             std::string::npos);

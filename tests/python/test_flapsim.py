@@ -64,7 +64,7 @@ def test_load_case_applies_the_overrides_and_run_takes_the_case():
 
 
 @pytest.mark.parametrize("overrides, message", [
-    ({"flow.speed": -1.0}, "override flow.speed: expected a number in [1e-06, 10000] (m/s), got -1"),
+    ({"flow.speed": -1.0}, "override flow.speed: expected a number in [0, 10000] (m/s; 0: hover), got -1"),
     ({"time.steps": 20000000}, "override time.steps: expected an integer in [1, 10000000], got 20000000"),
     ({"flow.speed": "fast"}, "override flow.speed: expected a number, got the string \"fast\""),
     ({"flow.sped": 4.0}, "override flow.sped: unknown key 'sped' (did you mean 'speed'?)"),
