@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "core/aero/reference_speed.hpp"
 #include "core/case/input/wing_model_file.hpp"
 #include "core/case/run_recorder.hpp"
 #include "core/case/structure_snapshot.hpp"
@@ -14,6 +15,8 @@
 #include "core/coupling/inertial_loads.hpp"
 #include "core/output/aero_frames.hpp"
 #include "core/output/forces_csv.hpp"
+#include "core/output/suction_csv.hpp"
+#include "core/output/wings_csv.hpp"
 
 namespace flapsim {
 
@@ -37,6 +40,17 @@ AeroConfig aero_config(const CaseSpec& spec, const CaseModel& model) {
   c.particle_removal_distance = spec.wake.removal_distance;
   c.core_growth = spec.wake.core_growth;
   c.reference_area = model.reference_area();
+  c.loads = spec.loads.model;
+  c.leading_edge = spec.loads.leading_edge;
+  c.reference_speed = spec.flow.reference_speed;
+  if (spec.flow.speed == 0 && c.reference_speed == 0) {  // hover: the first wing's flapping scales it
+    try {
+      c.reference_speed = mean_tip_speed(c.wings.front());
+    } catch (const InputError&) {  // the parser saw the motion periodic: its tip stays still
+      throw InputError(spec.flow.speed_where + ": 0 (hover), and the wing's tip does not move to scale the "
+                                               "coefficients: give [flow] reference_speed");
+    }
+  }
   return c;
 }
 
@@ -51,8 +65,9 @@ CaseModel model_within_budget(const CaseSpec& spec, const RunBudget& budget) {
 
 CaseRun::CaseRun(CaseSpec spec, const RunBudget& budget)
     : spec_(std::move(spec)), model_(model_within_budget(spec_, budget)) {
+  AeroConfig config = aero_config(spec_, model_);  // its errors name the file already
   try {
-    solver_ = std::make_unique<AeroSolver>(aero_config(spec_, model_));
+    solver_ = std::make_unique<AeroSolver>(std::move(config));
     if (spec_.structure) {
       const WingModel wing = load_wing_model(spec_.structure->model_or_moth());
       wing_mass_ = fe_mass_properties(wing);
@@ -129,18 +144,27 @@ RunSummary CaseRun::run(StagedOutput& out, const CaseRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::string> outputs{"forces.csv"};
   ForcesCsvWriter forces(out.file("forces.csv"));
+  CsvFile wings(out.file("wings.csv"), kWingsCsvHeader);
+  outputs.push_back("wings.csv");
   std::optional<WingBeatCsvWriter> beat_csv;
   if (spec_.motion.kind == MotionKind::RootAngles) {
     beat_csv.emplace(out.file("wing_beat.csv"));
     outputs.push_back("wing_beat.csv");
   }
   std::optional<SnapshotWriter> frames;
+  std::optional<CsvFile> suction;
   fault_step_ = options.fault_step;
   try {
     run_steps([&](const CaseStep& step) {
       recorder.record(step);
       forces.write(step.forces);
+      write_wing_rows(wings, step.snapshot);
       if (beat_csv) beat_csv->write(step.beat);
+      if (!suction && !step.snapshot.wings.front().strip_suction.empty()) {  // the loads compute it
+        suction.emplace(out.file("suction.csv"), kSuctionCsvHeader);
+        outputs.push_back("suction.csv");
+      }
+      if (suction) write_suction_rows(*suction, step.snapshot);
       if (options.snapshots) {
         if (!frames) {
           frames.emplace(out.file("snapshots.bin"), aero_frames_metadata(step.snapshot, spec_.name, spec_.time.dt,

@@ -6,6 +6,7 @@
 #include "core/aero/particles/particle_field.hpp"
 #include "core/case/case_warnings.hpp"
 #include "core/common/format.hpp"
+#include "core/output/wings_csv.hpp"
 
 namespace flapsim {
 
@@ -18,12 +19,13 @@ RunRecorder::RunRecorder(const CaseRun& run, int threads) : run_(run) {
   s.steps = spec.time.steps;
   s.dt = spec.time.dt;
   s.period = spec.motion.periodic() ? spec.motion.period() : std::numeric_limits<double>::infinity();
+  s.loads_model = loads_model_name(run.solver().config().loads);
+  s.leading_edge = leading_edge_name(*run.solver().config().leading_edge);
   s.speed = spec.flow.speed;
   s.mean_chord = run.model().planform.area() / run.model().planform.span();
-  if (spec.motion.periodic()) {
-    s.frequency_hz = spec.motion.frequency_hz;
+  if (spec.motion.periodic()) s.frequency_hz = spec.motion.frequency_hz;
+  if (spec.motion.periodic() && spec.flow.speed > 0)  // hover has none
     s.reduced_frequency = std::numbers::pi * spec.motion.frequency_hz * s.mean_chord / spec.flow.speed;
-  }
   s.dynamic_pressure = run.dynamic_pressure();
   s.reference_area = run.solver().reference_area();
   s.axes = wind_axes(run.solver().config().freestream.velocity());
@@ -35,6 +37,10 @@ void RunRecorder::record(const CaseStep& step) {
   if (step.coupling && !step.coupling->converged && first_nonconvergence_.empty())
     first_nonconvergence_ = describe_nonconvergence(*step.coupling, step.beat.t, run_.spec().coupling);
   summary_.rows.push_back(step.forces);
+  if (summary_.wing_names.empty())
+    for (const WingSnapshot& w : step.snapshot.wings) summary_.wing_names.push_back(w.name);
+  std::vector<WingForceRow>& wing_rows = summary_.wing_rows.emplace_back();
+  for (const WingSnapshot& w : step.snapshot.wings) wing_rows.push_back(wing_force_row(w));
   beat_rows_.push_back(step.beat);
   if (run_.spec().wake.model == WakeModel::particles) particle_impulse_.push_back(linear_impulse(step.snapshot.particles));
 }

@@ -1,4 +1,5 @@
-// A run's summary gathered from the run loop, step by step: the force and wing-beat rows, the free wing's
+// A run's summary gathered from the run loop, step by step: the force rows (totals and each wing's), the
+// wing-beat rows, the free wing's
 // first missed tolerance, the particles' linear impulse, a numerical failure or a stop request; at the end
 // the last beat's statistics and the particle wake's report. The warnings are the case's (case_warnings.hpp)
 // and the free wing's missed tolerances.

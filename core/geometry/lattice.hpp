@@ -3,11 +3,14 @@
 // line, its control point at the panel's three-quarter chord.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/common/enum_names.hpp"
 #include "core/common/types.hpp"
+#include "core/geometry/camber_line.hpp"
 #include "core/geometry/planform.hpp"
+#include "core/geometry/wing_sections.hpp"
 
 namespace flapsim {
 
@@ -44,11 +47,22 @@ struct Lattice {
   int panels() const { return n_chord * n_span; }
 };
 
+// For messages: "panel (chordwise 2, spanwise 5)" (counted from 1) of panel index q.
+std::string panel_label(const Lattice& lattice, int q);
+
 // Fractions in [0, 1] for n steps; the first is 0 and the last 1.
 std::vector<double> spacing_fractions(int n, Spacing spacing, bool cluster_at_end_only);
 
-// Throws InputError if n_chord or n_span is outside [1, kMaxPanelsPerSide] or a panel has zero area (within 1e-14 of the planform area).
-Lattice make_lattice(const Planform& planform, const LatticeSpec& spec);
+// Throws InputError if n_chord or n_span is outside [1, kMaxPanelsPerSide] or a panel has zero area (within
+// 1e-14 of the planform area). The chords lie along x_a; with a camber line the nodes follow it
+// (z = c z/c(x/c)), flat by default.
+Lattice make_lattice(const Planform& planform, const LatticeSpec& spec, const CamberLine& camber = {});
+
+// The lattice on a sectioned wing's mean surface (dihedral, twist and camber make it non-planar). The
+// stations follow the spanwise spacing, with the station nearest each inner section moved onto it so
+// that a kink between sections falls on a panel edge; InputError as above, or if two sections would share
+// a station.
+Lattice make_lattice(const SectionedWing& wing, const LatticeSpec& spec);
 
 // Recomputes ring corners, control points, normals and areas from `corners` (after a deformation).
 void update_lattice_geometry(Lattice& lattice);

@@ -2,11 +2,8 @@
 // last cycle (docs/outputs.md lists the fields).
 #pragma once
 
-#include <optional>
-
-#include "core/output/wing_beat.hpp"
-
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +11,8 @@
 
 #include "core/output/force_row.hpp"
 #include "core/output/particle_wake_report.hpp"
+#include "core/output/wing_beat.hpp"
+#include "core/output/wings_csv.hpp"
 
 namespace flapsim {
 
@@ -28,9 +27,11 @@ struct RunSummary {
   int steps = 0;          // asked for
   double dt = 0;          // s
   double period = 0;      // s of the motion; infinity for a fixed wing
+  std::string loads_model;   // kLoadsModelNames (core/aero/aero_config.hpp)
+  std::string leading_edge;  // kLeadingEdgeNames, resolved (the model's own when the case gives none)
   double speed = 0;       // U of [flow], m/s
   std::optional<double> frequency_hz;       // f of the motion; none for a fixed wing
-  std::optional<double> reduced_frequency;  // k = pi f c / U, c = mean_chord; none for a fixed wing
+  std::optional<double> reduced_frequency;  // k = pi f c / U, c = mean_chord; none for a fixed wing or hover
   double mean_chord = 0;                    // c = area / span of one wing, m
   double dynamic_pressure = 0;  // q_ref = 0.5 rho U_ref^2 of the coefficients, Pa
   double reference_area = 0;    // S, planform area of all wings, m^2
@@ -38,6 +39,8 @@ struct RunSummary {
   std::vector<std::string> warnings;
   std::vector<std::string> outputs;  // the files written into the output directory
   std::vector<ForceRow> rows;  // the steps done
+  std::vector<std::string> wing_names;               // the snapshot's wings: real ones, then mirror images
+  std::vector<std::vector<WingForceRow>> wing_rows;  // per step done: one row per wing, in wing_names' order
   std::optional<WingBeatSummary> wing_beat;  // root-angle motions: the last wing beat (core/output/wing_beat.hpp)
   std::optional<ParticleWakeReport> particle_wake;  // wake model particles (core/output/particle_wake_report.hpp)
 };

@@ -153,7 +153,20 @@ std::vector<BadInput> bad_inputs() {
       {"unknown_key", "alpha_deg", "alpah_deg", "", "", "case", "[flow] unknown key 'alpah_deg' (did you mean 'alpha_deg'?)"},
       {"missing_key", "chord = 0.1\n", "", "", "", "case", "[wing] chord: missing required key (expected a number in [1e-06, 1000], m)"},
       {"wrong_type", "speed = 5.0", "speed = \"fast\"", "", "", "case", "[flow] speed: expected a number, got the string \"fast\""},
-      {"speed", "speed = 5.0", "speed = 0", "", "", "case", "[flow] speed: expected a number in [1e-06, 10000] (m/s), got 0"},
+      {"speed", "speed = 5.0", "speed = -1", "", "", "case", "[flow] speed: expected a number in [0, 10000] (m/s; 0: hover), got -1"},
+      {"sections_order", "span = 0.4\nchord = 0.1",
+       "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0.05}, {y = 0.1, chord = 0.05}]", "", "", "case",
+       "[wing] sections: section 3: y = 0.1 is not above the previous section's y = 0.2: y increases strictly from the root"},
+      {"section_chord", "span = 0.4\nchord = 0.1", "sections = [{y = 0.0, chord = 0.1}, {y = 0.2, chord = 0}]", "", "",
+       "case", "[wing.sections[2]] chord: expected a number in [1e-06, 1000] (m), got 0"},
+      {"section_panels", "span = 0.4\nchord = 0.1\nsymmetric = true\n[lattice]\nchordwise = 2\nspanwise = 3",
+       "sections = [{y = 0.0, chord = 0.1}, {y = 0.1, chord = 0.08}, {y = 0.2, chord = 0.05}]\n[lattice]\n"
+       "chordwise = 2\nspanwise = 1001", "", "", "case", "[lattice] spanwise: expected an integer in [1, 1000], got 1001"},
+      {"camber_name", "symmetric = true", "symmetric = true\ncamber = \"naca24x2\"", "", "", "case",
+       "[wing] camber: unknown camber 'naca24x2': expected a NACA 4-digit name such as \"naca2412\" or a table of (x/c, z/c)"},
+      {"camber_table", "symmetric = true",
+       "symmetric = true\ncamber = {x_c = [0.0, 0.6, 0.5, 1.0], z_c = [0.0, 0.02, 0.02, 0.0]}", "", "", "case",
+       "[wing] camber: camber point 3 (0.5, 0.02): x/c must increase strictly along the table (previous x/c 0.6)"},
       {"density", "alpha_deg = 4.0", "density = -1.2", "", "", "case", "[flow] density: expected a number in [1e-06, 10000] (kg/m^3), got -1.2"},
       {"dt", "steps_per_cycle = 8", "dt = -0.001", "", "", "case", "[time] dt: expected a number in [1e-09, 1e+06] (s), got -0.001"},
       {"steps", "steps = 12", "steps = 0", "", "", "case", "[time] steps: expected an integer in [1, 10000000], got 0"},
@@ -423,7 +436,7 @@ TEST_F(Cli, SweepWritesATableTheCasesAndAPlotAndRunsNothingTwice) {
 
 TEST_F(Cli, ABadSweepExitsTwoInOneLineWritingNothing) {
   write("tiny.toml", kTiny);
-  for (const std::string& vary : {std::string("[vary]\n"), std::string("[vary]\nflow.speed = [4.0, 0.0]\n"),
+  for (const std::string& vary : {std::string("[vary]\n"), std::string("[vary]\nflow.speed = [4.0, -1.0]\n"),
                                   std::string("mode = \"zip\"\n[vary]\nflow.speed = [4.0]\nlattice.spanwise = [2, 3]\n"),
                                   std::string("[vary]\nflow.sped = [4.0]\n")}) {
     SCOPED_TRACE(vary);

@@ -36,7 +36,7 @@ std::vector<double> impulsive_start(double aspect_ratio, int n_chord, int n_span
 
 struct Harmonic {
   std::complex<double> CL;  // complex amplitude: CL(t) = Re(CL e^{i w t})
-  double mean_thrust = 0;   // -F_x / (q S), Kutta-Joukowski (vortex) force: with leading-edge suction
+  double mean_thrust = 0;   // -F_x / (q S), the pressure loads with the leading-edge suction kept
   double mean_power = 0;    // power done on the air / (q S U)
   int particles = 0;        // of the particle wake at the end
 };
@@ -50,7 +50,7 @@ Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord
   const double omega = 2 * k, period = 2 * M_PI / omega;
   AeroConfig c = symmetric_wing(Planform::rectangle(half_span, 1.0), {n_chord, 6, Spacing::Uniform, Spacing::Cosine},
                                 std::move(motion), 0.0, period / per_cycle, per_cycle * cycles, WakeModel::prescribed);
-  c.vortex_force = true;
+  c.leading_edge = LeadingEdge::attached;  // the pressure loads with the suction: the thrust
   if (adjust) adjust(c);
   AeroSolver s(c);
   Harmonic h;
@@ -60,7 +60,7 @@ Harmonic oscillating(double k, std::shared_ptr<const Motion> motion, int n_chord
     if (s.step() >= per_cycle * (cycles - 1)) {
       const double w = omega * sol.time;
       h.CL += sol.totals.CL * std::complex<double>(std::cos(w), -std::sin(w)) * (2.0 / per_cycle);
-      h.mean_thrust -= sol.totals.vortex_force_i.x() / qS / per_cycle;
+      h.mean_thrust -= sol.totals.force_i.x() / qS / per_cycle;
       h.mean_power += sol.totals.power / qS / per_cycle;
     }
     s.commit();
@@ -108,8 +108,8 @@ using WakeAt = std::function<Adjust(double k)>;  // a wake's settings at reduced
 // ChordwiseConvergenceAtHighFrequency).
 // Thrust (Garrick, NACA Report 567, with leading-edge suction): C_T = pi k^2 (h0/b)^2 (F^2 + G^2). The
 // paper's pressure loads carry no suction, and a plunging flat plate's pressure force is normal to it,
-// so it makes no thrust at all; the thrust compared is the Kutta-Joukowski force on the bound segments
-// (config.vortex_force), which carries the suction: within 5 %.
+// so it makes no thrust at all; the thrust compared is theirs with the leading-edge suction (the in-plane
+// Kutta-Joukowski force on the spanwise bound segments) kept, LeadingEdge::attached: within 5 %.
 // Power input (Garrick): C_P = pi k^2 (h0/b)^2 F, from the pressure loads (suction acts along the plate,
 // normal to its motion, and does no work): within the lift's tolerance, 2 % / 5 %.
 std::vector<Harmonic> heaving_against_theodorsen_and_garrick(double half_span, const WakeAt& wake = {}) {
