@@ -14,18 +14,6 @@
 using namespace flapsim;
 using namespace flapsim::test;
 
-namespace {
-
-// The mirror (y -> -y) of a lattice, kept in the same node order (its normals point down).
-Lattice mirrored(const Lattice& l) {
-  Lattice m = l;
-  for (Vec3& c : m.corners) c.y() = -c.y();
-  update_lattice_geometry(m);
-  return m;
-}
-
-}  // namespace
-
 TEST(AeroSolver, RigidHeaveAndPitchReuseTheFactorization) {
   for (auto motion : {std::shared_ptr<const Motion>(heave_motion(0.1, 0.2, 0.0)),
                       std::shared_ptr<const Motion>(pitch_motion(3 * kDeg, 0.2, 0.0, 0.25))}) {
@@ -70,7 +58,7 @@ TEST(AeroSolver, ImageEqualsAnExplicitMirrorWing) {
   sym.root_joined = false;  // the explicit pair sees its root edges as free edges too
   AeroConfig pair = sym;
   pair.symmetric = false;
-  pair.wings.push_back({"left", mirrored(sym.wings[0].lattice), flap_about_root(-30 * kDeg, 0.1)});
+  pair.wings.push_back({"left", mirror_lattice(sym.wings[0].lattice), flap_about_root(-30 * kDeg, 0.1)});
   AeroSolver a(sym), b(pair);
   AeroSnapshot sa, sb;
   for (int k = 0; k < steps; ++k) {

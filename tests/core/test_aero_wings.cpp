@@ -100,10 +100,7 @@ void expect_image_is_an_explicit_left_wing(const Vec3& hinge, bool root_joined) 
   sym.leading_edge = LeadingEdge::polhamus;
   AeroConfig pair = sym;
   pair.symmetric = false;
-  Lattice left = sym.wings[0].lattice;
-  for (Vec3& c : left.corners) c.y() = -c.y();
-  update_lattice_geometry(left);
-  pair.wings.push_back({"left", left, flapping_at(Vec3(hinge.x(), -hinge.y(), hinge.z()), -30 * kDeg)});
+  pair.wings.push_back({"left", mirror_lattice(sym.wings[0].lattice), flapping_at(Vec3(hinge.x(), -hinge.y(), hinge.z()), -30 * kDeg)});
   AeroSolver a(sym), b(pair);
   const Mat3 M = Vec3(1, -1, 1).asDiagonal();
   for (int k = 0; k < sym.steps; ++k) {
