@@ -180,9 +180,12 @@ TEST_F(Signals, WhatAKilledRunLeftIsReportedAndCleanedByTheNextRun) {
 pid_t fork_on_a_terminal(int& terminal) {
   const pid_t pid = forkpty(&terminal, nullptr, nullptr, nullptr);
   if (pid >= 0 || errno != ENODEV || geteuid() != 0) return pid;
-  if (unshare(CLONE_NEWNS) != 0 || mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
-      mount("devpts", "/dev/pts", "devpts", 0, "newinstance,ptmxmode=0666") != 0)
+  if (unshare(CLONE_NEWNS) != 0) return -1;
+  // /dev made private first (or the root, where /dev is no mount point), so the new mount stays in here.
+  if (mount(nullptr, "/dev", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 &&
+      mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0)
     return -1;
+  if (mount("devpts", "/dev/pts", "devpts", 0, "newinstance,ptmxmode=0666") != 0) return -1;
   return forkpty(&terminal, nullptr, nullptr, nullptr);
 }
 
