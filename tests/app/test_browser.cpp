@@ -40,10 +40,14 @@ struct ImageBox {
   json clip() const { return {{"x", left}, {"y", top}, {"width", width}, {"height", height}, {"scale", 1}}; }
 };
 
+// Waits for a loaded image: while the next frame loads, the img may have no natural size (a scale of NaN).
 ImageBox image_box(BrowserPage& page) {
-  const json b = page.evaluate("find the frame on the page",
-                               "(() => { const img = document.getElementById('frame'), b = img.getBoundingClientRect();"
-                               " return [b.left, b.top, b.width, b.height, img.naturalWidth, img.naturalHeight]; })()");
+  const json b = page.wait_for("find the frame on the page",
+                               "(() => { const img = document.getElementById('frame');"
+                               " if (!img || !img.complete || !img.naturalWidth) return null;"
+                               " const b = img.getBoundingClientRect();"
+                               " return [b.left, b.top, b.width, b.height, img.naturalWidth, img.naturalHeight]; })()",
+                               kRunTimeout);
   const double width = b[2], height = b[3], natural_width = b[4], natural_height = b[5];
   return {b[0], b[1], width, height, width / natural_width, height / natural_height};
 }
