@@ -43,7 +43,7 @@ json sweep_record(const SweepSpec& spec) {
 }
 
 // Refuses a DIR that holds another sweep, or files but no sweep.json; records this sweep in a new one.
-void claim_directory(const SweepSpec& spec, const fs::path& dir) {
+void claim(const SweepSpec& spec, const fs::path& dir) {
   const json record = sweep_record(spec);
   const fs::path file = dir / "sweep.json";
   if (fs::exists(file)) {
@@ -61,24 +61,31 @@ void claim_directory(const SweepSpec& spec, const fs::path& dir) {
   out.commit();
 }
 
-// The case's summary.json if an earlier run finished the case (its directory is committed whole).
-std::optional<SweepRow> finished_row(const fs::path& dir, const SweepCase& c) {
-  const fs::path file = dir / "cases" / sweep_case_name(c.index) / "summary.json";
-  if (!fs::exists(file)) return std::nullopt;
-  std::ifstream in(file);
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  if (summary.is_discarded()) throw InputError(file.string(), 0, "is not JSON: remove the case's directory to run it again");
-  SweepRow row = sweep_row(summary, file.string());
-  row.index = c.index;
-  row.values = c.values;
-  return row;
+}  // namespace
+
+Sweep::Sweep(SweepJob job) : job_(std::move(job)), spec_(load_sweep(job_.sweep_file)), cases_(sweep_cases(spec_)) {
+  for (const SweepCase& c : cases_) {
+    try {
+      case_specs_.push_back(load_case(spec_.case_file, c.overrides));
+      require_within_budget(case_specs_.back(), estimate_run_cost(case_specs_.back()), job_.budget);
+    } catch (const InputError& e) {
+      throw InputError(job_.sweep_file.string(), spec_.vary.front().line, "[vary]: " + describe(spec_, c) + ": " + e.what());
+    }
+  }
 }
 
-// Runs one case into DIR/cases/NNN, committed when it has ended; throws Interrupted, uncommitted, if a
-// stop request ended it.
-void run_case(const CaseSpec& spec, const SweepCase& c, const fs::path& dir, const RunBudget& budget) {
-  CaseRun run(spec, budget);
-  StagedOutput out(dir / "cases" / sweep_case_name(c.index));
+std::vector<std::size_t> Sweep::claim_directory() const {
+  claim(spec_, job_.output_dir);
+  std::vector<std::size_t> todo;
+  for (std::size_t c = 0; c < cases_.size(); ++c)
+    if (!row(c)) todo.push_back(c);
+  return todo;
+}
+
+void Sweep::run_case(std::size_t c) const {
+  omp_set_num_threads(1);
+  CaseRun run(case_specs_[c], job_.budget);
+  StagedOutput out(job_.output_dir / "cases" / sweep_case_name(cases_[c].index));
   CaseRunOptions options;
   options.snapshots = false;
   options.threads = 1;
@@ -87,46 +94,51 @@ void run_case(const CaseSpec& spec, const SweepCase& c, const fs::path& dir, con
   out.commit();
 }
 
-}  // namespace
+std::optional<SweepRow> Sweep::row(std::size_t c) const {
+  const fs::path file = job_.output_dir / "cases" / sweep_case_name(cases_[c].index) / "summary.json";
+  if (!fs::exists(file)) return std::nullopt;
+  std::ifstream in(file);
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded()) throw InputError(file.string(), 0, "is not JSON: remove the case's directory to run it again");
+  SweepRow found = sweep_row(summary, file.string());
+  found.index = cases_[c].index;
+  found.values = cases_[c].values;
+  return found;
+}
+
+SweepResult Sweep::write_table(int ran, int skipped) const {
+  SweepResult result{spec_, {}, ran, skipped};
+  for (std::size_t c = 0; c < cases_.size(); ++c)
+    if (auto found = row(c)) result.rows.push_back(std::move(*found));
+  std::vector<std::string> keys;
+  for (const SweepKey& k : spec_.vary) keys.push_back(k.key);
+  StagedOutput out(job_.output_dir);
+  write_sweep_csv(out.file("sweep.csv"), keys, result.rows);
+  if (job_.extra_output) job_.extra_output(result, out);
+  out.commit();
+  return result;
+}
 
 SweepResult run_sweep(const SweepJob& job) {
   if (job.jobs < 1) throw InputError("--jobs: expected a positive number of cases at once, got " + std::to_string(job.jobs));
-  SweepResult result;
-  result.spec = load_sweep(job.sweep_file);
-  const SweepSpec& spec = result.spec;
-  const std::vector<SweepCase> cases = sweep_cases(spec);
-  std::vector<CaseSpec> specs;
-  for (const SweepCase& c : cases) {
-    try {
-      specs.push_back(load_case(spec.case_file, c.overrides));
-      require_within_budget(specs.back(), estimate_run_cost(specs.back()), job.budget);
-    } catch (const InputError& e) {
-      throw InputError(job.sweep_file.string(), spec.vary.front().line, "[vary]: " + describe(spec, c) + ": " + e.what());
-    }
-  }
-  claim_directory(spec, job.output_dir);
-
-  std::vector<std::size_t> todo;
-  for (std::size_t c = 0; c < cases.size(); ++c)
-    if (!finished_row(job.output_dir, cases[c])) todo.push_back(c);
-  result.skipped = static_cast<int>(cases.size() - todo.size());
+  const Sweep sweep(job);
+  const std::vector<std::size_t> todo = sweep.claim_directory();
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex report;
   std::exception_ptr failure;
+  int ran = 0;
   int signal = 0;
   const auto worker = [&] {
-    omp_set_num_threads(1);
     try {
       for (std::size_t t; !stop && (t = next++) < todo.size();) {
         throw_if_stop_requested();
-        const SweepCase& c = cases[todo[t]];
-        run_case(specs[todo[t]], c, job.output_dir, job.budget);
-        const SweepRow row = *finished_row(job.output_dir, c);
+        sweep.run_case(todo[t]);
+        const SweepRow row = *sweep.row(todo[t]);
         const std::lock_guard lock(report);
-        ++result.ran;
-        if (job.on_case) job.on_case(c, row);
+        ++ran;
+        if (job.on_case) job.on_case(sweep.cases()[todo[t]], row);
       }
     } catch (const Interrupted& e) {
       const std::lock_guard lock(report);
@@ -143,14 +155,7 @@ SweepResult run_sweep(const SweepJob& job) {
   for (std::thread& w : workers) w.join();
   if (failure) std::rethrow_exception(failure);
 
-  for (const SweepCase& c : cases)
-    if (auto row = finished_row(job.output_dir, c)) result.rows.push_back(std::move(*row));
-  std::vector<std::string> keys;
-  for (const SweepKey& k : spec.vary) keys.push_back(k.key);
-  StagedOutput out(job.output_dir);
-  write_sweep_csv(out.file("sweep.csv"), keys, result.rows);
-  if (job.extra_output) job.extra_output(result, out);
-  out.commit();
+  SweepResult result = sweep.write_table(ran, static_cast<int>(sweep.cases().size() - todo.size()));
   if (signal) throw Interrupted(signal);
   return result;
 }

@@ -10,9 +10,11 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/case/case_spec.hpp"
 #include "core/case/input/sweep_file.hpp"
 #include "core/case/run_cost.hpp"
 #include "core/io/staged_output.hpp"
@@ -38,12 +40,41 @@ struct SweepJob {
   std::function<void(const SweepResult&, const StagedOutput&)> extra_output;
 };
 
-// Loads the sweep and every one of its cases with its values before anything is written (InputError
-// "<sweep file>:<line>: [vary]: case NNN (key = value, ...): <the case's error>"; a DIR holding another
-// sweep or other files: InputError naming it, DIR untouched). Then runs the cases not yet finished,
-// `jobs` at a time, and writes sweep.csv of every finished case. A stop request (Ctrl-C,
-// core/common/stop_request.hpp) lets the cases running end unfinished and uncommitted, starts no other,
-// writes sweep.csv of the finished ones and rethrows Interrupted.
+// A sweep read and checked, each of its cases loaded with its values: the steps of a sweep, shared by
+// run_sweep (threads of one process) and `flapsim sweep` under MPI (app/sweep_ranks.hpp: rank 0 claims the
+// directory, hands the cases out and writes the table; the other ranks run the cases it gives them).
+class Sweep {
+ public:
+  // Loads the sweep and every one of its cases with its values; writes nothing (InputError "<sweep
+  // file>:<line>: [vary]: case NNN (key = value, ...): <the case's error>").
+  explicit Sweep(SweepJob job);
+
+  const SweepJob& job() const { return job_; }
+  const SweepSpec& spec() const { return spec_; }
+  const std::vector<SweepCase>& cases() const { return cases_; }
+
+  // Refuses a DIR holding another sweep, or files but no sweep.json (InputError naming it, DIR untouched);
+  // records this sweep in a new one. Returns the cases not finished yet (indices of cases()), in order.
+  std::vector<std::size_t> claim_directory() const;
+  // Runs case c into DIR/cases/NNN on the calling thread and one OpenMP thread, committed whole when it
+  // has ended (a numerical failure included); a stop request ends it uncommitted and throws Interrupted.
+  void run_case(std::size_t c) const;
+  // Case c's row, if its directory is there (an earlier run or run_case finished it).
+  std::optional<SweepRow> row(std::size_t c) const;
+  // Writes sweep.csv of every finished case and job().extra_output's files, committed together.
+  SweepResult write_table(int ran, int skipped) const;
+
+ private:
+  SweepJob job_;
+  SweepSpec spec_;
+  std::vector<SweepCase> cases_;
+  std::vector<CaseSpec> case_specs_;  // (cases_.size())
+};
+
+// The whole sweep in this process: Sweep's steps with the cases not finished run `jobs` at a time, then
+// sweep.csv of every finished case. A stop request (Ctrl-C, core/common/stop_request.hpp) lets the cases
+// running end unfinished and uncommitted, starts no other, writes sweep.csv of the finished ones and
+// rethrows Interrupted.
 SweepResult run_sweep(const SweepJob& job);
 
 }  // namespace flapsim
