@@ -1,11 +1,9 @@
 // flapsim: flapping, flexible insect wings, simulated and drawn offscreen.
 #include <cstdio>
-#include <exception>
 
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
-#include "core/common/errors.hpp"
-#include "core/common/stop_request.hpp"
+#include "app/exit_status.hpp"
 
 int main(int argc, char** argv) {
   using namespace flapsim::app;
@@ -35,20 +33,9 @@ int main(int argc, char** argv) {
   }
   try {
     return action ? action() : kExitOk;
-  } catch (const flapsim::InputError& e) {
-    std::fprintf(stderr, "flapsim: error: %s\n", e.what());
-    return kExitInputError;
-  } catch (const Unavailable& e) {
-    std::fprintf(stderr, "flapsim: unavailable: %s\n", e.what());
-    return kExitUnavailable;
-  } catch (const flapsim::Interrupted& e) {
-    std::fprintf(stderr, "flapsim: %s\n", e.what());
-    return 128 + e.signal();  // the shell's convention for a process ended by a signal
-  } catch (const flapsim::NumericalError& e) {
-    std::fprintf(stderr, "flapsim: numerical error: %s\n", e.what());
-    return kExitNumericalError;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flapsim: error: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    const Failure failure = failure_of(std::current_exception());
+    std::fprintf(stderr, "%s\n", failure.line.c_str());
+    return failure.status;
   }
 }
