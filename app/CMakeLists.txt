@@ -4,9 +4,22 @@
 # the commands stay and say they are unavailable (exit 4). That is the only place the choice is made.
 find_package(CLI11 REQUIRED)
 file(GLOB FLAPSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM FLAPSIM_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM FLAPSIM_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_unavailable.cpp)
 add_library(flapsim_app STATIC ${FLAPSIM_APP_SOURCES})
 target_link_libraries(flapsim_app PUBLIC flapsim_core CLI11::CLI11 PRIVATE OpenMP::OpenMP_CXX)
+
+# MPI sweeps (`mpirun -n N flapsim sweep`) when MPI is found (Debian: libopenmpi-dev); without it the
+# sweep stays in one process and says so under mpirun. app/sweep_ranks.cpp is the only code that calls MPI.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API alone: no deprecated C++ bindings
+find_package(MPI COMPONENTS CXX)
+set(FLAPSIM_WITH_MPI ${MPI_CXX_FOUND} PARENT_SCOPE)
+if(MPI_CXX_FOUND)
+  target_sources(flapsim_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cpp)
+  target_link_libraries(flapsim_app PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(flapsim_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_unavailable.cpp)
+endif()
 
 if(FLAPSIM_WITH_RENDER)
   file(GLOB FLAPSIM_DRAWING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/draw/*.cpp

@@ -1,5 +1,5 @@
 // `flapsim sweep SWEEP.toml -o DIR`: a case run over the values of its varied keys, --jobs cases at once
-// (core/case/sweep_job.hpp), into DIR: sweep.json, cases/NNN/, sweep.csv and sweep.png (docs/sweeps.md).
+// (core/case/sweep_job.hpp) or, started by mpirun or srun, a case a rank (app/sweep_ranks.hpp), into DIR: sweep.json, cases/NNN/, sweep.csv and sweep.png (docs/sweeps.md).
 // A bad sweep or case exits 2 with nothing written; run again, it runs only the cases not finished; Ctrl-C
 // keeps the finished cases and their rows and exits 130; a case that failed numerically is kept, has its
 // row and makes the exit status 3.
@@ -12,8 +12,7 @@
 #include "app/commands.hpp"
 #include "app/draw/sweep_plot.hpp"
 #include "app/output_dir.hpp"
-#include "core/case/sweep_job.hpp"
-#include "core/common/stop_request.hpp"
+#include "app/sweep_ranks.hpp"
 
 namespace flapsim::app {
 namespace {
@@ -26,15 +25,14 @@ struct SweepArgs {
   RunBudget budget;     // --max-memory, of each case
 };
 
-int sweep(const SweepArgs& args) {
+SweepJob sweep_job(const SweepArgs& args) {
   SweepJob job;
   job.sweep_file = args.sweep_file;
   job.output_dir = output_dir(args.out_dir, job.sweep_file.stem().string(), args.sweep_file);
   job.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   job.budget = args.budget;
-  int done = 0;
-  job.on_case = [&](const SweepCase& c, const SweepRow& row) {
-    if (args.quiet) return;
+  job.on_case = [quiet = args.quiet, done = 0](const SweepCase& c, const SweepRow& row) mutable {
+    if (quiet) return;
     std::string values;
     for (const std::string& v : c.values) values += (values.empty() ? "" : ", ") + v;
     std::fprintf(stderr, "case %s (%s): %s [%d done]\n", sweep_case_name(c.index).c_str(), values.c_str(),
@@ -47,13 +45,29 @@ int sweep(const SweepArgs& args) {
       std::fprintf(stderr, "flapsim: no sweep.png: %s\n", e.what());
     }
   };
-  const StopRequest stop;
-  const SweepResult result = run_sweep(job);
+  return job;
+}
+
+// The last line and the exit status of a sweep that has ended.
+int report(const SweepArgs& args, const std::filesystem::path& dir, const SweepResult& result) {
   const auto failed = std::count_if(result.rows.begin(), result.rows.end(), [](const SweepRow& r) { return r.status != "ok"; });
   if (!args.quiet)
-    std::printf("%s: %zu cases (%d run now, %d finished before), %ld failed -> %s\n", job.sweep_file.string().c_str(),
-                result.rows.size(), result.ran, result.skipped, static_cast<long>(failed), job.output_dir.string().c_str());
+    std::printf("%s: %zu cases (%d run now, %d finished before), %ld failed -> %s\n", args.sweep_file.c_str(),
+                result.rows.size(), result.ran, result.skipped, static_cast<long>(failed), dir.string().c_str());
   return failed > 0 ? kExitNumericalError : kExitOk;
+}
+
+int sweep(const SweepArgs& args) {
+  const StopRequest stop;
+  std::filesystem::path dir;
+  const auto make_job = [&] {
+    SweepJob job = sweep_job(args);
+    dir = job.output_dir;
+    return job;
+  };
+  const auto finish = [&](const SweepResult& result) { return report(args, dir, result); };
+  if (started_by_mpi_launcher()) return sweep_on_ranks(make_job, finish, stop);
+  return finish(run_sweep(make_job()));
 }
 
 }  // namespace

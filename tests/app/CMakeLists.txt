@@ -10,6 +10,19 @@ target_compile_definitions(flapsim_cli_tests PRIVATE FLAPSIM_BINARY="$<TARGET_FI
 add_dependencies(flapsim_cli_tests flapsim)
 gtest_discover_tests(flapsim_cli_tests DISCOVERY_TIMEOUT 60)
 
+# `mpirun -n 3 flapsim sweep` against the serial sweep (label "mpi"), when the program is built with MPI.
+# OpenMPI refuses to start ranks as root unless told to: the test may run as root in CI's containers.
+if(FLAPSIM_WITH_MPI)
+  add_executable(flapsim_mpi_tests test_mpi_sweep.cpp)
+  target_link_libraries(flapsim_mpi_tests PRIVATE flapsim_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(flapsim_mpi_tests PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>"
+                                                       MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(flapsim_mpi_tests flapsim)
+  add_test(NAME MpiSweep COMMAND flapsim_mpi_tests)
+  set_tests_properties(MpiSweep PROPERTIES LABELS mpi TIMEOUT 120
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
 # `flapsim view` as a client meets it: the server through cpp-httplib's client (the token, bad requests, events
 # that restart the run, a clean stop on SIGTERM), and the page in headless Chromium (label "browser"; it fails
 # with a hint to run scripts/setup --tests when chromium is missing). view_process.cpp starts the session for both.
