@@ -25,3 +25,11 @@ if(FLAPSIM_WITH_PYTHON)
                                                    FLAPSIM_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
   add_dependencies(bench_startup flapsim_python)
 endif()
+
+# bench_sweep spawns the program on the peer case, in one process and under mpirun when built with MPI.
+target_compile_definitions(bench_sweep PRIVATE FLAPSIM_BINARY="$<TARGET_FILE:flapsim>"
+                                               FLAPSIM_PEER_CASE="${FLAPSIM_BUILD_DATA_DIR}/cases/peer_flap.toml")
+if(FLAPSIM_WITH_MPI)
+  target_compile_definitions(bench_sweep PRIVATE FLAPSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+add_dependencies(bench_sweep flapsim)
