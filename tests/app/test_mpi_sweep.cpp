@@ -16,18 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/output/sweep_table.hpp"
-#include "tests/core/test_case_files.hpp"
+#include "tests/render/command_test.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -70,16 +63,20 @@ flow.speed = [5.0, 0.05, 4.0]
 motion.amplitude = [0.01, 0.02]
 )";
 
+using flapsim::test_support::CommandTest;
+
 struct Result {
   int status = -1;
   std::string out, err;
 };
 
-class MpiSweep : public ::testing::Test {
+std::string read_all(const fs::path& file) { return CommandTest::contents(file); }
+
+class MpiSweep : public CommandTest {
  protected:
   MpiSweep() {
-    dir_.write("tiny.toml", kCase);
-    dir_.write("sweep.toml", kSweep);
+    std::ofstream(dir() / "tiny.toml") << kCase;
+    std::ofstream(dir() / "sweep.toml") << kSweep;
   }
 
   // Runs `command` in the scratch directory, stdout and stderr captured.
@@ -109,10 +106,6 @@ class MpiSweep : public ::testing::Test {
     std::sort(lines.begin(), lines.end());
     return lines;
   }
-  const fs::path& dir() const { return dir_.path(); }
-
- private:
-  flapsim::testing::ScratchDir dir_;
 };
 
 // A case's summary.json but the timing of the run (the wall time, the threads it had).
