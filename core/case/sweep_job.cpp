@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <fstream>
 #include <mutex>
@@ -12,6 +13,7 @@
 
 #include "core/case/case_run.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/io/input_file.hpp"
 
@@ -61,6 +63,18 @@ void claim(const SweepSpec& spec, const fs::path& dir) {
   out.commit();
 }
 
+// A refine sweep's levels must cover the same time, or their means would be of different windows: a time
+// step refined with the run's length given in steps is not.
+void require_one_time_span(const SweepSpec& spec, const std::vector<CaseSpec>& levels) {
+  const auto end = [](const CaseSpec& c) { return (c.time.steps - 1) * c.time.dt; };
+  for (const CaseSpec& level : levels)
+    if (std::abs(end(level) - end(levels.front())) > 1e-9 * end(levels.front()))
+      throw InputError(spec.file.string(), spec.vary.front().line,
+                       "[vary] " + spec.vary.front().key + ": the levels end at different times (" +
+                           format_number(end(levels.front())) + " s, " + format_number(end(level)) +
+                           " s): give the case's length in time.cycles, not time.steps");
+}
+
 }  // namespace
 
 Sweep::Sweep(SweepJob job) : job_(std::move(job)), spec_(load_sweep(job_.sweep_file)), cases_(sweep_cases(spec_)) {
@@ -72,6 +86,7 @@ Sweep::Sweep(SweepJob job) : job_(std::move(job)), spec_(load_sweep(job_.sweep_f
       throw InputError(job_.sweep_file.string(), spec_.vary.front().line, "[vary]: " + describe(spec_, c) + ": " + e.what());
     }
   }
+  if (spec_.mode == SweepMode::refine) require_one_time_span(spec_, case_specs_);
 }
 
 std::vector<std::size_t> Sweep::claim_directory() const {
@@ -107,13 +122,19 @@ std::optional<SweepRow> Sweep::row(std::size_t c) const {
 }
 
 SweepResult Sweep::write_table(int ran, int skipped) const {
-  SweepResult result{spec_, {}, ran, skipped};
+  SweepResult result{spec_, {}, {}, ran, skipped};
   for (std::size_t c = 0; c < cases_.size(); ++c)
     if (auto found = row(c)) result.rows.push_back(std::move(*found));
   std::vector<std::string> keys;
   for (const SweepKey& k : spec_.vary) keys.push_back(k.key);
+  std::vector<SweepRow> table = result.rows;
+  if (spec_.mode == SweepMode::refine) {
+    result.richardson = richardson_rows(result.rows.size() == cases_.size() ? result.rows : std::vector<SweepRow>{},
+                                        spec_.refinement_ratio);
+    table.insert(table.end(), result.richardson.begin(), result.richardson.end());
+  }
   StagedOutput out(job_.output_dir);
-  write_sweep_csv(out.file("sweep.csv"), keys, result.rows);
+  write_sweep_csv(out.file("sweep.csv"), keys, table);
   if (job_.extra_output) job_.extra_output(result, out);
   out.commit();
   return result;

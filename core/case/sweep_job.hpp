@@ -25,6 +25,7 @@ namespace flapsim {
 struct SweepResult {
   SweepSpec spec;
   std::vector<SweepRow> rows;  // every finished case, in case order
+  std::vector<SweepRow> richardson;  // mode = "refine": the order and extrapolated rows (richardson_rows)
   int ran = 0;                 // cases run by this call
   int skipped = 0;             // cases an earlier run of the same sweep had finished
 };
@@ -46,7 +47,8 @@ struct SweepJob {
 class Sweep {
  public:
   // Loads the sweep and every one of its cases with its values; writes nothing (InputError "<sweep
-  // file>:<line>: [vary]: case NNN (key = value, ...): <the case's error>").
+  // file>:<line>: [vary]: case NNN (key = value, ...): <the case's error>"; in refine mode, levels that
+  // do not all end at the same time: "[vary] time.dt: ...").
   explicit Sweep(SweepJob job);
 
   const SweepJob& job() const { return job_; }
@@ -61,7 +63,8 @@ class Sweep {
   void run_case(std::size_t c) const;
   // Case c's row, if its directory is there (an earlier run or run_case finished it).
   std::optional<SweepRow> row(std::size_t c) const;
-  // Writes sweep.csv of every finished case and job().extra_output's files, committed together.
+  // Writes sweep.csv of every finished case (a refine sweep's Richardson rows after them, once every level
+  // has finished) and job().extra_output's files, committed together.
   SweepResult write_table(int ran, int skipped) const;
 
  private:

@@ -1,5 +1,6 @@
 #include "core/output/sweep_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/csv_number.hpp"
 #include "core/output/force_row.hpp"
+#include "core/output/richardson.hpp"
 
 namespace flapsim {
 namespace {
@@ -55,6 +57,22 @@ SweepRow sweep_row(const nlohmann::json& summary, const std::string& file) {
   return row;
 }
 
+std::vector<SweepRow> richardson_rows(const std::vector<SweepRow>& levels, double ratio) {
+  const std::vector<std::string> columns = sweep_output_columns();
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  SweepRow order{0, {""}, "richardson", std::vector<double>(columns.size(), none), "order"};
+  SweepRow extrapolated{0, {""}, "richardson", std::vector<double>(columns.size(), none), "extrapolated"};
+  const std::size_t n = levels.size();
+  if (n >= 3 && std::all_of(levels.end() - 3, levels.end(), [](const SweepRow& r) { return r.status == "ok"; }))
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (!columns[c].starts_with("mean_")) continue;
+      const Richardson r = richardson(levels[n - 1].outputs[c], levels[n - 2].outputs[c], levels[n - 3].outputs[c], ratio);
+      order.outputs[c] = r.order;
+      extrapolated.outputs[c] = r.extrapolated;
+    }
+  return {order, extrapolated};
+}
+
 void write_sweep_csv(const std::filesystem::path& file, const std::vector<std::string>& keys,
                      const std::vector<SweepRow>& rows) {
   std::ofstream out(file);
@@ -64,7 +82,7 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<std::s
   for (const std::string& column : sweep_output_columns()) out << ',' << column;
   out << '\n';
   for (const SweepRow& row : rows) {
-    out << sweep_case_name(row.index);
+    out << (row.label.empty() ? sweep_case_name(row.index) : row.label);
     for (const std::string& value : row.values) out << ',' << csv_field(value);
     out << ',' << row.status;
     for (const double v : row.outputs) out << ',' << (std::isnan(v) ? "" : csv_float(v));

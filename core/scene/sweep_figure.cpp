@@ -27,7 +27,8 @@ struct Line {
 }  // namespace
 
 PlotFigure sweep_figure(const std::string& title, const std::vector<std::string>& keys,
-                        const std::vector<SweepRow>& rows, const std::vector<std::string>& columns) {
+                        const std::vector<SweepRow>& rows, const std::vector<std::string>& columns,
+                        const SweepRow* extrapolated) {
   const std::vector<std::string> outputs = sweep_output_columns();
   std::vector<Line> lines;  // in the order of their first case
   for (const SweepRow& row : rows) {
@@ -64,6 +65,13 @@ PlotFigure sweep_figure(const std::string& title, const std::vector<std::string>
     }
     if (plot.series.empty())
       throw InputError("sweep.png: " + column + ": no two finished cases along " + keys.front() + " with a value");
+    if (extrapolated && std::isfinite(extrapolated->outputs[c])) {
+      if (plot.series.front().name.empty()) plot.series.front().name = "levels";  // a refine sweep's one line
+      const auto [low, high] = std::minmax_element(plot.series.front().x.begin(), plot.series.front().x.end());
+      plot.series.push_back({"Richardson extrapolation", {*low, *high}, {extrapolated->outputs[c], extrapolated->outputs[c]},
+                             colours(0.0), LineStyle::Dashed});
+      figure.legend = true;
+    }
     figure.plots.push_back(std::move(plot));
   }
   return figure;

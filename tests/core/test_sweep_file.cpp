@@ -80,5 +80,25 @@ TEST(SweepFile, AGridOfTooManyCasesIsRefused) {
             "/s/sweep.toml:4: [vary] time.steps: expected at most 10000 cases in the sweep, got 10201");
 }
 
+// mode = "refine" (docs/sweeps.md): one refinable key, at least 3 levels, coarse to fine by one ratio.
+TEST(SweepFile, ARefineSweepHasOneRatioAndRefusesWhatCannotBeRefined) {
+  EXPECT_EQ(sweep("case = \"p.toml\"\nmode = \"refine\"\n[vary]\nlattice.chordwise = [2, 4, 8]\n").refinement_ratio, 2.0);
+  EXPECT_DOUBLE_EQ(sweep("case = \"p.toml\"\nmode = \"refine\"\n[vary]\ntime.dt = [0.009, 0.003, 0.001]\n").refinement_ratio,
+                   3.0);
+  const std::string head = "case = \"p.toml\"\nmode = \"refine\"\n[vary]\n";
+  EXPECT_EQ(input_error([&] { sweep(head + "lattice.chordwise = [2, 4, 8]\nlattice.spanwise = [2, 4, 8]\n"); }),
+            "/s/sweep.toml:5: [vary] lattice.spanwise: mode = \"refine\" refines one key, and lattice.chordwise is that key");
+  EXPECT_EQ(input_error([&] { sweep(head + "lattice.chordwise = [2, 4]\n"); }),
+            "/s/sweep.toml:4: [vary] lattice.chordwise: expected at least 3 levels, coarse to fine, for Richardson's "
+            "order and extrapolation, got 2");
+  EXPECT_EQ(input_error([&] { sweep(head + "flow.speed = [2.0, 4.0, 8.0]\n"); }),
+            "/s/sweep.toml:4: [vary] flow.speed: mode = \"refine\" refines lattice.chordwise, lattice.spanwise, "
+            "time.dt or time.steps_per_cycle, not this key");
+  EXPECT_EQ(input_error([&] { sweep(head + "lattice.spanwise = [2, 4, 12]\n"); }),
+            "/s/sweep.toml:4: [vary] lattice.spanwise: expected levels refined by one ratio, got 2 then 3");
+  EXPECT_EQ(input_error([&] { sweep(head + "time.dt = [0.001, 0.002, 0.004]\n"); }),
+            "/s/sweep.toml:4: [vary] time.dt: expected the levels coarse to fine (dt shrinking), got a ratio of 0.5");
+}
+
 }  // namespace
 }  // namespace flapsim

@@ -4,6 +4,7 @@
 // nothing written or lost.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -161,6 +162,39 @@ TEST_F(SweepJobTest, ABadValueNamesTheSweepAndTheCaseAndWritesNothing) {
   std::ofstream(sweep_file()) << "case = \"tiny.toml\"\n[vary]\nflow.sped = [4.0]\n";
   EXPECT_NE(input_error([&] { sweep("out", 1); }).find("override flow.sped: unknown key 'sped' (did you mean 'speed'?)"),
             std::string::npos);
+  EXPECT_FALSE(fs::exists(dir() / "out"));
+}
+
+// mode = "refine" over the lattice's chordwise count (docs/sweeps.md): the three levels' rows, then the
+// order and the extrapolated value of each mean by Richardson's formulas, written out here again.
+TEST_F(SweepJobTest, ARefineSweepEndsWithTheOrderAndTheExtrapolatedMeans) {
+  std::ofstream(sweep_file()) << "case = \"tiny.toml\"\nmode = \"refine\"\n[vary]\nlattice.chordwise = [2, 4, 8]\n";
+  const SweepResult result = sweep("out", 2);
+  ASSERT_EQ(result.rows.size(), 3u);
+  ASSERT_EQ(result.richardson.size(), 2u);
+  std::istringstream table(read_text(dir() / "out" / "sweep.csv"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(table, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[4].rfind("order,,richardson,,,,", 0), 0u) << lines[4];  // speed, frequency, k: no order
+  EXPECT_EQ(lines[5].rfind("extrapolated,,richardson,,,,", 0), 0u) << lines[5];
+  const std::vector<std::string> columns = sweep_output_columns();
+  const std::size_t cl = std::find(columns.begin(), columns.end(), "mean_CL") - columns.begin();
+  const double f3 = result.rows[0].outputs[cl], f2 = result.rows[1].outputs[cl], f1 = result.rows[2].outputs[cl];
+  const double p = std::log((f3 - f2) / (f2 - f1)) / std::log(2.0);
+  EXPECT_TRUE(std::isfinite(p)) << f1 << " " << f2 << " " << f3;
+  EXPECT_DOUBLE_EQ(result.richardson[0].outputs[cl], p);
+  EXPECT_DOUBLE_EQ(result.richardson[1].outputs[cl], f1 + (f1 - f2) / (std::pow(2.0, p) - 1.0));
+  const std::size_t rms = std::find(columns.begin(), columns.end(), "rms_CL") - columns.begin();
+  EXPECT_TRUE(std::isnan(result.richardson[0].outputs[rms]));  // means only
+}
+
+// Halving dt of a case whose length is a number of steps would end the finer levels earlier.
+TEST_F(SweepJobTest, ARefineSweepOfLevelsEndingAtDifferentTimesIsRefused) {
+  std::ofstream(sweep_file()) << "case = \"tiny.toml\"\nmode = \"refine\"\n[vary]\ntime.dt = [0.002, 0.001, 0.0005]\n";
+  EXPECT_EQ(input_error([&] { sweep("out", 1); }),
+            sweep_file().string() + ":4: [vary] time.dt: the levels end at different times (0.006 s, 0.003 s): give "
+                                    "the case's length in time.cycles, not time.steps");
   EXPECT_FALSE(fs::exists(dir() / "out"));
 }
 

@@ -1,6 +1,8 @@
 #include "core/case/input/sweep_file.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/case/input/toml_section.hpp"
@@ -23,6 +25,36 @@ void collect_keys(const toml::table& table, const std::string& prefix, std::vect
     else
       keys.push_back({key, node.is_array() ? *node.as_array() : toml::array{}, line_of(node)});
   }
+}
+
+// The ratio r of a refine sweep's levels: its one key's values coarse to fine, counts growing by r and
+// time steps shrinking by r, every step the same r > 1 (to 1e-9).
+template <class Fail>
+double refinement_ratio(const std::vector<SweepKey>& vary, const Fail& fail) {
+  std::string refinable;
+  for (std::size_t i = 0; i < kRefinableKeys.size(); ++i)
+    refinable += (i == 0 ? "" : i + 1 == kRefinableKeys.size() ? " or " : ", ") + std::string(kRefinableKeys[i]);
+  if (vary.size() > 1) fail(vary[1], "mode = \"refine\" refines one key, and " + vary[0].key + " is that key");
+  const SweepKey& k = vary.front();
+  if (std::find(kRefinableKeys.begin(), kRefinableKeys.end(), k.key) == kRefinableKeys.end())
+    fail(k, "mode = \"refine\" refines " + refinable + ", not this key");
+  if (k.values.size() < 3)
+    fail(k, "expected at least 3 levels, coarse to fine, for Richardson's order and extrapolation, got " +
+                std::to_string(k.values.size()));
+  std::vector<double> h;  // each level's spacing, up to a constant
+  for (const toml::node& v : k.values) {
+    const std::optional<double> x = v.value<double>();
+    if (!x || !(*x > 0)) fail(k, "expected positive numbers as levels, got " + sweep_value_text(v));
+    h.push_back(k.key == "time.dt" ? *x : 1.0 / *x);
+  }
+  const double ratio = h[0] / h[1];
+  for (std::size_t i = 1; i + 1 < h.size(); ++i)
+    if (std::abs(h[i] / h[i + 1] - ratio) > 1e-9 * ratio)
+      fail(k, "expected levels refined by one ratio, got " + format_number(ratio) + " then " +
+                  format_number(h[i] / h[i + 1]));
+  if (!(ratio > 1)) fail(k, "expected the levels coarse to fine (" + std::string(k.key == "time.dt" ? "dt shrinking" : "counts growing") +
+                                "), got a ratio of " + format_number(ratio));
+  return ratio;
 }
 
 }  // namespace
@@ -71,6 +103,7 @@ SweepSpec parse_sweep(std::string_view text, const std::filesystem::path& file) 
     if (cases > kMaxSweepCases)
       fail(k, "expected at most " + std::to_string(kMaxSweepCases) + " cases in the sweep, got " + std::to_string(cases));
   }
+  if (s.mode == SweepMode::refine) s.refinement_ratio = refinement_ratio(s.vary, fail);
   return s;
 }
 
@@ -79,7 +112,7 @@ SweepSpec load_sweep(const std::filesystem::path& sweep_toml) {
 }
 
 std::vector<SweepCase> sweep_cases(const SweepSpec& spec) {
-  std::size_t count = spec.mode == SweepMode::zip ? spec.vary.front().values.size() : 1;
+  std::size_t count = spec.mode == SweepMode::grid ? 1 : spec.vary.front().values.size();  // zip, refine: the lists' length
   if (spec.mode == SweepMode::grid)
     for (const SweepKey& k : spec.vary) count *= k.values.size();
   std::vector<SweepCase> cases(count);

@@ -3,6 +3,7 @@
 // overrides (core/case/input/case_overrides.hpp), so each one obeys the case format's own rules.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -13,8 +14,15 @@
 
 namespace flapsim {
 
-enum class SweepMode { grid, zip };
-inline constexpr EnumNames<SweepMode, 2> kSweepModeNames{{{"grid", SweepMode::grid}, {"zip", SweepMode::zip}}};
+// refine: one key's levels of one refinement, coarse to fine, and Richardson's order and extrapolation of
+// the three finest (core/output/richardson.hpp).
+enum class SweepMode { grid, zip, refine };
+inline constexpr EnumNames<SweepMode, 3> kSweepModeNames{
+    {{"grid", SweepMode::grid}, {"zip", SweepMode::zip}, {"refine", SweepMode::refine}}};
+
+// The keys a refine sweep may refine: lattice counts (h = 1 / n) and the time step (h = dt).
+inline constexpr std::array<std::string_view, 4> kRefinableKeys{"lattice.chordwise", "lattice.spanwise", "time.dt",
+                                                                "time.steps_per_cycle"};
 
 inline constexpr std::size_t kMaxSweepCases = 10'000;  // a bound on the cases of one sweep
 
@@ -30,6 +38,7 @@ struct SweepSpec {
   SweepMode mode = SweepMode::grid;
   std::vector<SweepKey> vary;       // [vary], in the file's order; the first is the plot's x axis
   std::vector<std::string> plot;    // sweep.csv columns drawn against the first key (sweep.png)
+  double refinement_ratio = 0;      // mode = "refine": r > 1, each level's h over the next one's
 };
 
 struct SweepCase {
@@ -40,7 +49,8 @@ struct SweepCase {
 
 // Reads a sweep file (InputError "<file>:<line>: <key>: <problem>" for a bad one: no case, an unknown
 // mode, an empty [vary], a key whose value is not a non-empty list, lists of unequal length in zip mode,
-// more than kMaxSweepCases cases, an unknown key).
+// more than kMaxSweepCases cases, an unknown key; in refine mode a second key, a key not in
+// kRefinableKeys, fewer than 3 levels, levels not numbers or not refined by one ratio r > 1).
 SweepSpec load_sweep(const std::filesystem::path& sweep_toml);
 SweepSpec parse_sweep(std::string_view text, const std::filesystem::path& file);
 
