@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,27 @@ inline constexpr EnumNames<WakeModel, 4> kWakeModelNames{{{"none", WakeModel::no
                                                           {"particles", WakeModel::particles}}};
 inline const char* wake_model_name(WakeModel model) { return name_of(kWakeModelNames, model); }
 
+// How the wings' forces are computed (docs/aero.md, Loads).
+enum class LoadsModel {
+  pressure,  // the paper's: unsteady Bernoulli pressure jump times area along each panel's normal (no suction)
+  vortex,    // Kutta-Joukowski force on every bound segment plus the unsteady term: carries the leading-edge
+             // suction and the induced drag
+};
+inline constexpr EnumNames<LoadsModel, 2> kLoadsModelNames{
+    {{"pressure", LoadsModel::pressure}, {"vortex", LoadsModel::vortex}}};
+inline const char* loads_model_name(LoadsModel model) { return name_of(kLoadsModelNames, model); }
+
+// What the leading edge does with its suction, the in-plane Kutta-Joukowski force of each chordwise strip.
+enum class LeadingEdge {
+  attached,  // full suction (attached flow around the edge)
+  none,      // no suction: the force stays normal to the panels
+  polhamus,  // the suction turned normal to the surface: the vortex lift of a separated leading edge
+             // (Polhamus 1966, NASA TN D-3767)
+};
+inline constexpr EnumNames<LeadingEdge, 3> kLeadingEdgeNames{
+    {{"attached", LeadingEdge::attached}, {"none", LeadingEdge::none}, {"polhamus", LeadingEdge::polhamus}}};
+inline const char* leading_edge_name(LeadingEdge edge) { return name_of(kLeadingEdgeNames, edge); }
+
 // Air velocity far from the wings in {i} (docs/conventions.md): U (cos a cos b, -sin b, sin a cos b).
 struct Freestream {
   double speed = 0;  // U, m/s
@@ -39,12 +61,14 @@ struct AeroWing {
   Lattice lattice;                       // undeformed, in wing axes {a}
   std::shared_ptr<const Motion> motion;  // pose of {a} in {i} and the shape change (twist) in {a}
 };
+std::string wing_label(const AeroWing& wing, int index);  // for messages: "wing 2 'hind'" (index from 0)
 
 struct AeroConfig {
   std::vector<AeroWing> wings;  // the right wings; interacting in one flow
   bool symmetric = false;       // each wing has a mirror image (y -> -y) in the flow; needs beta = 0
-  bool root_joined = true;      // symmetric: each root chord (j = 0 edge) is shared with its image, so the
-                                // spanwise pressure term sees the image's circulation there (not a free edge)
+  bool root_joined = true;      // symmetric: the root chord (j = 0 edge) of each wing hinged on the mirror
+                                // plane (y = 0) is shared with its image, so the spanwise pressure term sees
+                                // the image's circulation there (not a free edge)
   Freestream freestream;
   double density = 1.225;       // kg/m^3
   double dt = 0;                // time step, s
@@ -57,11 +81,12 @@ struct AeroConfig {
                                 // smallest default_core_radius() of the wings
   double wake_core_radius = 0;  // of the older wake rows, m; 0: the smallest default_wake_core_radius() of
                                 // the wings, never below core_radius
-  double reference_speed = 0;   // U_ref for Delta Cp, coefficients and the shedding distance; 0: |V_inf|
+  double reference_speed = 0;   // U_ref for Delta Cp, coefficients, the shedding distance and the blow-up
+                                // check; 0: |V_inf|. Needed in hover (no freestream): mean_tip_speed()
   double reference_area = 0;    // S for coefficients, m^2; 0: planform area of all wings and images
   double blowup_speed_ratio = 100;  // induced speed above this times U_ref at a wake node: NumericalError
-  bool vortex_force = false;    // also the Kutta-Joukowski force on the bound segments, which carries the
-                                // leading-edge suction the pressure loads lack (docs/aero.md)
+  LoadsModel loads = LoadsModel::pressure;
+  std::optional<LeadingEdge> leading_edge;  // empty: the model's own (pressure: none, vortex: attached)
 
   // The vortex-particle wake (wake = particles) and the viscous cores; docs/aero.md, "Vortex particles".
   int lattice_rows = 4;         // wake ring rows (the newest, shed row included) kept as a free lattice, >= 1;

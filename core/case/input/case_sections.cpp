@@ -18,6 +18,15 @@ constexpr double kMinDensity = 1e-6, kMaxDensity = 1e4;      // kg/m^3
 constexpr double kMinStep = 1e-9, kMaxStep = 1e6;            // s
 constexpr double kMaxViscosity = 1.0;                         // m^2/s, kinematic (glycerine: 1e-3)
 
+// [flow] speed: 0 (hover) or within the speed bounds.
+double speed_or_hover(const TomlSection& s) {
+  const double v = s.in_range("speed", "m/s; 0: hover", 0.0, kMaxSpeed);
+  if (v > 0 && v < kMinSpeed)
+    s.fail("speed", "expected 0 (hover) or a number in [" + format_number(kMinSpeed) + ", " + format_number(kMaxSpeed) +
+                        "] (m/s), got " + format_number(v));
+  return v;
+}
+
 // An angle in (-90, 90) degrees (wind axes are undefined at 90), default 0; in rad.
 double angle_below_right(const TomlSection& s, std::string_view key) {
   const double deg = s.number_or(key, 0.0);
@@ -59,6 +68,39 @@ void parse_root_angles(const TomlSection& s, const std::filesystem::path& case_d
   m.angles = std::move(k.angles);
 }
 
+// `camber`: a NACA 4-digit mean line by name, or a table {x_c = [...], z_c = [...]}; flat if absent.
+CamberLine parse_camber(const TomlSection& s) {
+  if (!s.has("camber")) return {};
+  if (s.is_string("camber")) return CamberLine::naca(s.string("camber"), s.where("camber"));
+  if (!s.is_table("camber"))
+    s.fail("camber", "expected a NACA 4-digit name (\"naca2412\") or a table {x_c = [...], z_c = [...]}");
+  const TomlSection t = s.table("camber");
+  const std::vector<double> x = t.numbers_or_empty("x_c"), z = t.numbers_or_empty("z_c");
+  t.reject_unknown_keys();
+  if (x.size() != z.size())
+    t.fail("z_c", "expected as many values as x_c (" + std::to_string(x.size()) + "), got " + std::to_string(z.size()));
+  std::vector<Vec2> points;
+  for (std::size_t k = 0; k < x.size(); ++k) points.emplace_back(x[k], z[k]);
+  return CamberLine::table(std::move(points), s.where("camber"));
+}
+
+// `sections = [{y, x_le, z_le, chord, twist_deg}, ...]`: each value checked where it is written; their order
+// by SectionedWing.
+std::vector<WingSection> parse_sections(const TomlSection& s) {
+  std::vector<WingSection> sections;
+  for (const TomlSection& t : s.tables_or_empty("sections")) {
+    WingSection w;
+    w.y = t.in_range("y", "m", -kMaxLength, kMaxLength);
+    w.x_le = t.optional_in_range("x_le", "m", -kMaxLength, kMaxLength).value_or(w.x_le);
+    w.z_le = t.optional_in_range("z_le", "m", -kMaxLength, kMaxLength).value_or(w.z_le);
+    w.chord = t.in_range("chord", "m", kMinLength, kMaxLength);
+    w.twist = t.optional_in_range("twist_deg", "degrees", -90.0, 90.0).value_or(0.0) * kRadPerDeg;
+    t.reject_unknown_keys();
+    sections.push_back(w);
+  }
+  return sections;
+}
+
 }  // namespace
 
 std::filesystem::path resolve_input_path(const TomlSection& section, std::string_view key,
@@ -78,7 +120,9 @@ std::filesystem::path resolve_input_path(const TomlSection& section, std::string
 
 FlowSpec parse_flow_section(const TomlSection& s) {
   FlowSpec f;
-  f.speed = s.in_range("speed", "m/s", kMinSpeed, kMaxSpeed);
+  f.speed = speed_or_hover(s);
+  f.speed_where = s.where("speed");
+  f.reference_speed = s.optional_in_range("reference_speed", "m/s", kMinSpeed, kMaxSpeed).value_or(f.reference_speed);
   f.density = s.optional_in_range("density", "kg/m^3", kMinDensity, kMaxDensity).value_or(f.density);
   f.alpha = angle_below_right(s, "alpha_deg");
   f.beta = angle_below_right(s, "beta_deg");
@@ -88,8 +132,16 @@ FlowSpec parse_flow_section(const TomlSection& s) {
 
 WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& case_dir) {
   WingSpec w;
-  w.planform = s.choice_or("planform", kPlanformNames, w.planform);
   w.symmetric = s.boolean_or("symmetric", w.symmetric);
+  w.camber = parse_camber(s);
+  if (s.has("sections")) {
+    for (const char* key : {"planform", "span", "chord", "model"})
+      if (s.has(key)) s.fail(key, "the sections give the wing's shape; remove this key or the sections");
+    w.sections.emplace(parse_sections(s), w.camber, s.where("sections"));
+    s.reject_unknown_keys();
+    return w;
+  }
+  w.planform = s.choice_or("planform", kPlanformNames, w.planform);
   if (w.planform == PlanformKind::Moth) {
     for (const char* key : {"span", "chord"})
       if (s.has(key)) s.fail(key, "the moth planform's size comes from its wing model; remove this key");
@@ -100,6 +152,14 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
   }
   s.reject_unknown_keys();
   return w;
+}
+
+LoadsSpec parse_loads_section(const TomlSection& s) {
+  LoadsSpec l;
+  l.model = s.choice_or("model", kLoadsModelNames, l.model);
+  l.leading_edge = s.optional_choice("leading_edge", kLeadingEdgeNames);
+  s.reject_unknown_keys();
+  return l;
 }
 
 LatticeSpec parse_lattice_section(const TomlSection& s) {
