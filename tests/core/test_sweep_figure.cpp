@@ -14,7 +14,7 @@ namespace {
 
 // A row of two varied values whose outputs are all `value`.
 SweepRow row(int index, const std::string& x, const std::string& other, double value, const std::string& status = "ok") {
-  return {index, {x, other}, status, std::vector<double>(sweep_output_columns().size(), value)};
+  return {index, {x, other}, status, std::vector<double>(sweep_output_columns().size(), value), {}};
 }
 
 TEST(SweepFigure, ALinePerValueOfTheOtherKeysInXOrder) {
