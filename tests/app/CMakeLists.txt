@@ -20,7 +20,9 @@ if(FLAPSIM_WITH_MPI)
   add_dependencies(flapsim_mpi_tests flapsim)
   add_test(NAME MpiSweep COMMAND flapsim_mpi_tests)
   set_tests_properties(MpiSweep PROPERTIES LABELS mpi TIMEOUT 120
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HWLOC_HIDE_ERRORS=2")
+  # HWLOC_HIDE_ERRORS: where /sys is not mounted (a chroot such as the fresh-Debian check's) OpenMPI's hwloc
+  # prints a line per rank on stderr, which the test reads for flapsim's own one-line errors.
 endif()
 
 # `flapsim view` as a client meets it: the server through cpp-httplib's client (the token, bad requests, events
