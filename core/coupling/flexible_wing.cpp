@@ -70,10 +70,14 @@ void FlexibleWing::shape(const Eigen::VectorXd& q, const Eigen::VectorXd& q_rate
 
 Eigen::VectorXd FlexibleWing::aerodynamic_load(const WingSolution& s, int surface) const {
   // Panel forces in {a}; each component goes to the nodes through the same spline (virtual work).
+  const Eigen::MatrixXd& to_load_points = surfaces_.at(surface).to_load_points;
+  if (static_cast<Eigen::Index>(s.panel_force.size()) != to_load_points.rows())
+    throw std::invalid_argument("FlexibleWing::aerodynamic_load: " + std::to_string(s.panel_force.size()) +
+                                " panel forces for a surface of " + std::to_string(to_load_points.rows()) + " panels");
   const Mat3 T_ai = s.pose.T_ia.transpose();
   Eigen::MatrixXd panel(3, s.panel_force.size());
   for (std::size_t p = 0; p < s.panel_force.size(); ++p) panel.col(p) = T_ai * s.panel_force[p];
-  const Eigen::MatrixXd node = panel * surfaces_.at(surface).to_load_points;  // (3 x n_nodes): A_s = T_c^T A_a per component
+  const Eigen::MatrixXd node = panel * to_load_points;  // (3 x n_nodes): A_s = T_c^T A_a per component
   NodalField nodal = NodalField::Zero(kNodeDofs, node.cols());
   nodal.topRows<3>() = node;
   return fe_.dofs.gather(nodal);

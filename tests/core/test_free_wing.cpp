@@ -51,9 +51,9 @@ WingModel ladder(const BeamSection& spar) {
   return w;
 }
 
-AeroConfig config(std::shared_ptr<const Motion> motion, double density, double alpha) {
+AeroConfig config(std::shared_ptr<const Motion> motion, double density, double alpha, int chordwise = 3) {
   AeroConfig c;
-  c.wings = {AeroWing{"right", make_lattice(Planform::rectangle(kSpan, kChord), {3, 8}), std::move(motion)}};
+  c.wings = {AeroWing{"right", make_lattice(Planform::rectangle(kSpan, kChord), {chordwise, 8}), std::move(motion)}};
   c.freestream = {3.0, alpha, 0.0};
   c.density = density;
   c.dt = 1e-4;
@@ -138,8 +138,9 @@ TEST(FreeWing, OneStructureUnderTwoSurfacesIsTheOneSurfaceCut) {
   const FlexibleWing one(fe, whole, SplineOptions{}), two(fe, std::vector<Lattice>{fore, hind}, SplineOptions{});
   ASSERT_EQ(two.surfaces(), 2);
   // Some deflection: the soft wing under the rigid wing's loads at 5 deg.
-  AeroSolver rigid(config(std::make_shared<FixedMotion>(), 1.225, 5 * M_PI / 180));
+  AeroSolver rigid(config(std::make_shared<FixedMotion>(), 1.225, 5 * M_PI / 180, 4));  // on `whole`
   const WingSolution& s = rigid.solve().wings.front();
+  ASSERT_EQ(s.panel_force.size(), 32u);
   const Eigen::VectorXd q = one.deflection(one.aerodynamic_load(s));
   const std::vector<double> w = one.corner_deflection(q), w_fore = two.corner_deflection(q, 0),
                             w_hind = two.corner_deflection(q, 1);
