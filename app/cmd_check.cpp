@@ -2,6 +2,7 @@
 // it describes, where `flapsim run` would write it and what it will cost (core/case/run_cost.hpp), without
 // running it; then, on stderr, the warnings the run would start with (core/case/case_warnings.hpp, a slow
 // step). A bad case, or one past the memory budget (--max-memory), prints its one-line error and exits 2.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -59,6 +60,16 @@ std::string wing_text(const WingSpec& w, const MotionSpec& m) {
          (w.left ? "left, " : "") + shape_text(w) + ", " + motion_text(m);
 }
 
+// "forewing 52 panels, hindwing 20 panels".
+std::string parts_text(const WingParts& parts) {
+  std::string text;
+  for (std::size_t k = 0; k < parts.names.size(); ++k) {
+    const auto n = std::count(parts.of_panel.begin(), parts.of_panel.end(), static_cast<int>(k));
+    text += (k ? ", " : "") + parts.names[k] + " " + std::to_string(n) + " panels";
+  }
+  return text;
+}
+
 int check(const std::string& case_file, const RunBudget& budget) {
   const CaseRun run(load_case(case_file), budget);  // validates what `run` would, the solver's settings too
   const CaseSpec& spec = run.spec();
@@ -77,6 +88,8 @@ int check(const std::string& case_file, const RunBudget& budget) {
   std::printf("lattice   %d x %d panels per wing (%s x %s), %d in all\n", spec.lattice.n_chord, spec.lattice.n_span,
               name_of(kSpacingNames, spec.lattice.chordwise), name_of(kSpacingNames, spec.lattice.spanwise),
               model.lattice.panels() * model.wings * spec.wing_count());
+  for (const AeroWing& a : run.solver().config().wings)
+    if (!a.parts.empty()) std::printf("parts     %s: %s\n", a.name.c_str(), parts_text(a.parts).c_str());
   std::printf("flow      U %s m/s, rho %s kg/m^3, alpha %s deg, beta %s deg\n", g(spec.flow.speed).c_str(),
               g(spec.flow.density).c_str(), g(spec.flow.alpha * kDegPerRad).c_str(),
               g(spec.flow.beta * kDegPerRad).c_str());

@@ -10,6 +10,7 @@
 #include "core/common/enum_names.hpp"
 #include "core/common/types.hpp"
 #include "core/geometry/lattice.hpp"
+#include "core/geometry/lattice_parts.hpp"
 #include "core/kinematics/motion.hpp"
 
 namespace flapsim {
@@ -63,6 +64,7 @@ struct AeroWing {
   bool mirrored = false;                 // the lattice is a right wing's mirror image (a left wing): its rings
                                          // wind the other way, so its ring strengths and Delta Cp have the
                                          // opposite sign; snapshots give them in the right wing's sense
+  WingParts parts;                       // regions whose loads are reported apart; empty: the wing is one
 };
 std::string wing_label(const AeroWing& wing, int index);  // for messages: "wing 2 'hind'" (index from 0)
 

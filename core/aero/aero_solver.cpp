@@ -148,6 +148,14 @@ AeroSolver::AeroSolver(AeroConfig config)
   motion_shapes_.resize(n_wings);
   for (int w = 0; w < n_wings; ++w) {
     const Lattice& l = c.wings[w].lattice;
+    const WingParts& parts = c.wings[w].parts;
+    const auto part_count = static_cast<int>(parts.names.size());
+    if (!parts.empty() && (parts.of_panel.size() != l.areas.size() ||
+                           std::any_of(parts.of_panel.begin(), parts.of_panel.end(),
+                                       [&](int k) { return k < 0 || k >= part_count; })))
+      throw InputError("[aero] wings", 0, wing_label(c.wings[w], w) + ": expected a part of 0 to " +
+                                              std::to_string(part_count - 1) + " for each of its " +
+                                              std::to_string(l.panels()) + " panels");
     for (double a : l.areas) area += a;
     offset_[w] = unknowns_;
     unknowns_ += l.panels();
@@ -187,7 +195,10 @@ AeroSolver::AeroSolver(AeroConfig config)
     ws.ring_corner_velocity.assign(l.corners.size(), Vec3::Zero());
   }
   s_ref_ = c.reference_area > 0 ? c.reference_area : area * (c.symmetric ? 2 : 1);
-  if (c.symmetric) solution_.image_loads.resize(n_wings);
+  if (c.symmetric) {
+    solution_.image_loads.resize(n_wings);
+    solution_.image_part_loads.resize(n_wings);
+  }
 
   influence_.resize(unknowns_, unknowns_);
   rhs_.resize(unknowns_);
@@ -568,6 +579,10 @@ void AeroSolver::compute_loads() {
     WingLoads& wl = ws.loads;
     wl = wing_loads(ws.panel_force, ws.force_point, ws.force_point_velocity, ws.pose, axes);
     for (const Vec3& s : ws.strip_suction) wl.suction_i += s;
+    const WingParts& parts = c.wings[w].parts;
+    if (!parts.empty())
+      ws.part_loads = part_loads(parts, ws.panel_force, ws.force_point, ws.force_point_velocity, ws.strip_suction,
+                                 ws.pose, axes);
     const Vec3 moment_about_i = ws.pose.origin.cross(wl.force_i) + wl.moment_i;
     tot.force_i += wl.force_i;
     tot.moment_i += moment_about_i;
@@ -579,6 +594,9 @@ void AeroSolver::compute_loads() {
       tot.moment_i += -(kMirror * moment_about_i);
       tot.power += im.power;
       tot.suction_i += im.suction_i;
+      std::vector<WingLoads>& image_parts = solution_.image_part_loads[w];
+      image_parts.clear();
+      for (const WingLoads& part : ws.part_loads) image_parts.push_back(mirror_image_loads(part, ws.pose, axes));
     }
   }
   // The tethered body's axes: those of wing 0's pose.
@@ -841,6 +859,10 @@ void AeroSolver::fill_snapshot(AeroSnapshot& out) const {
     o.strip_suction.resize(ws.strip_suction.size());
     for (std::size_t j = 0; j < ws.strip_suction.size(); ++j) o.strip_suction[j] = M * ws.strip_suction[j];
     o.loads = image ? solution_.image_loads[w] : ws.loads;
+    o.part_names = config_.wings[w].parts.names;
+    if (image)
+      for (std::string& n : o.part_names) n += " (mirror)";
+    o.part_loads = image ? solution_.image_part_loads[w] : ws.part_loads;
   }
   out.particles = particles();
 }

@@ -52,6 +52,7 @@ struct WingSolution {
                                               // suction (pressure model, leading edge none)
   std::vector<Vec3> force_point_velocity;     // (n_chord x n_span), m/s, in {i}
   WingLoads loads;
+  std::vector<WingLoads> part_loads;          // (n_parts of AeroWing::parts): each part's share of loads
 };
 
 struct AeroSolution {
@@ -59,6 +60,7 @@ struct AeroSolution {
   int step = 0;
   std::vector<WingSolution> wings;  // the real wings (images follow by reflection, see snapshot())
   std::vector<WingLoads> image_loads;  // symmetric: the images' loads, in wing order
+  std::vector<std::vector<WingLoads>> image_part_loads;  // symmetric: the images' part loads, in wing order
   TotalLoads totals;
   bool refactorized = false;        // whether this solve rebuilt and factorized the influence matrix
 };

@@ -14,15 +14,17 @@ WindAxes wind_axes(const Vec3& v) {
   return w;
 }
 
-WingLoads wing_loads(std::span<const Vec3> panel_force, std::span<const Vec3> force_point,
-                     std::span<const Vec3> force_point_velocity, const WingPose& pose, const WindAxes& axes) {
-  WingLoads wl;
-  for (std::size_t q = 0; q < panel_force.size(); ++q) {
-    const Vec3& f = panel_force[q];
-    wl.force_i += f;
-    wl.moment_i += (force_point[q] - pose.origin).cross(f);
-    wl.power -= f.dot(force_point_velocity[q]);
-  }
+namespace {
+
+void add_panel(WingLoads& wl, const Vec3& f, const Vec3& force_point, const Vec3& force_point_velocity,
+               const WingPose& pose) {
+  wl.force_i += f;
+  wl.moment_i += (force_point - pose.origin).cross(f);
+  wl.power -= f.dot(force_point_velocity);
+}
+
+// The other frames' and the wind axes' components of a resultant summed in {i}.
+void resolve(WingLoads& wl, const WingPose& pose, const WindAxes& axes) {
   wl.force_a = pose.T_ia.transpose() * wl.force_i;
   wl.force_b = pose.T_ib.transpose() * wl.force_i;
   wl.moment_a = pose.T_ia.transpose() * wl.moment_i;
@@ -30,7 +32,28 @@ WingLoads wing_loads(std::span<const Vec3> panel_force, std::span<const Vec3> fo
   wl.lift = wl.force_i.dot(axes.lift);
   wl.drag = wl.force_i.dot(axes.drag);
   wl.side = wl.force_i.dot(axes.side);
+}
+
+}  // namespace
+
+WingLoads wing_loads(std::span<const Vec3> panel_force, std::span<const Vec3> force_point,
+                     std::span<const Vec3> force_point_velocity, const WingPose& pose, const WindAxes& axes) {
+  WingLoads wl;
+  for (std::size_t q = 0; q < panel_force.size(); ++q)
+    add_panel(wl, panel_force[q], force_point[q], force_point_velocity[q], pose);
+  resolve(wl, pose, axes);
   return wl;
+}
+
+std::vector<WingLoads> part_loads(const WingParts& parts, std::span<const Vec3> panel_force,
+                                  std::span<const Vec3> force_point, std::span<const Vec3> force_point_velocity,
+                                  std::span<const Vec3> strip_suction, const WingPose& pose, const WindAxes& axes) {
+  std::vector<WingLoads> out(parts.names.size());
+  for (std::size_t q = 0; q < panel_force.size(); ++q)
+    add_panel(out[parts.of_panel[q]], panel_force[q], force_point[q], force_point_velocity[q], pose);
+  for (std::size_t j = 0; j < strip_suction.size(); ++j) out[parts.of_panel[j]].suction_i += strip_suction[j];
+  for (WingLoads& wl : out) resolve(wl, pose, axes);
+  return out;
 }
 
 WingLoads mirror_image_loads(const WingLoads& real, const WingPose& pose, const WindAxes& axes) {

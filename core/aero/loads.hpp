@@ -2,8 +2,10 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "core/common/types.hpp"
+#include "core/geometry/lattice_parts.hpp"
 #include "core/kinematics/wing_pose.hpp"
 
 namespace flapsim {
@@ -43,6 +45,12 @@ WindAxes wind_axes(const Vec3& freestream_velocity);
 // power. All spans have one entry per panel. suction_i is left zero.
 WingLoads wing_loads(std::span<const Vec3> panel_force, std::span<const Vec3> force_point,
                      std::span<const Vec3> force_point_velocity, const WingPose& pose, const WindAxes& axes);
+
+// The loads of each part of a wing (as wing_loads, over the part's panels); strip j's suction (n_span entries,
+// or none) goes to the part of its leading-edge panel (0, j), whose index is j.
+std::vector<WingLoads> part_loads(const WingParts& parts, std::span<const Vec3> panel_force,
+                                  std::span<const Vec3> force_point, std::span<const Vec3> force_point_velocity,
+                                  std::span<const Vec3> strip_suction, const WingPose& pose, const WindAxes& axes);
 
 // The loads of the mirror image (y -> -y) of a wing with loads `real` and pose `pose`: forces reflect,
 // moments (axial vectors) reflect with a change of sign.

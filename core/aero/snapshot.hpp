@@ -48,6 +48,9 @@ struct WingSnapshot {
   std::vector<Vec3> strip_suction;       // (n_span), N, in {i}: each chordwise strip's attached-flow
                                          // leading-edge suction; empty when the loads compute none
   WingLoads loads;
+  std::vector<std::string> part_names;   // (n_parts): the wing's parts (AeroWing::parts), "(mirror)" added for
+                                         // an image; empty when the wing is one part
+  std::vector<WingLoads> part_loads;     // (n_parts): their shares of loads
 };
 
 struct AeroSnapshot {

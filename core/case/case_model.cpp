@@ -56,7 +56,22 @@ struct WingGeometry {
   Planform planform;
   Lattice lattice;
   std::shared_ptr<const Motion> motion;
+  WingParts parts;
 };
+
+// The wing's `parts` on its lattice (lattice_parts).
+WingParts wing_parts(const WingSpec& wing, const Lattice& lattice) {
+  if (wing.parts.empty()) return {};
+  std::vector<std::string> names;
+  std::vector<Planform> outlines;
+  for (const WingPartSpec& p : wing.parts) {
+    names.push_back(p.name);
+    WingSpec part;
+    part.planform = p.planform;
+    outlines.push_back(make_planform(part));
+  }
+  return lattice_parts(lattice, std::move(names), outlines, wing.parts_where);
+}
 
 WingGeometry wing_geometry(const CaseSpec& spec, const WingSpec& wing, const MotionSpec& motion_spec) {
   const std::optional<SectionedWing>& sections = wing.sections;
@@ -69,15 +84,18 @@ WingGeometry wing_geometry(const CaseSpec& spec, const WingSpec& wing, const Mot
     }
   }();
   auto motion = make_motion(motion_spec, planform, spec.coupling.condition == WingCondition::Forced);
-  return WingGeometry{std::move(planform), std::move(lattice), std::move(motion)};
+  WingParts parts = wing_parts(wing, lattice);
+  return WingGeometry{std::move(planform), std::move(lattice), std::move(motion), std::move(parts)};
 }
 
 // A wing at its place in the case: its motion placed at its root, a left wing's lattice mirrored (a wing
 // at the origin, on the right, as the single [wing] form has it, stays as it is).
 AeroWing placed_wing(const WingSpec& w, WingGeometry g) {
-  if (w.root == Vec3::Zero() && !w.left) return AeroWing{w.name, std::move(g.lattice), std::move(g.motion)};
+  if (w.root == Vec3::Zero() && !w.left)
+    return AeroWing{w.name, std::move(g.lattice), std::move(g.motion), false, std::move(g.parts)};
   auto motion = std::make_shared<PlacedMotion>(std::move(g.motion), w.root, w.left);
-  return AeroWing{w.name, w.left ? mirror_lattice(g.lattice) : std::move(g.lattice), std::move(motion), w.left};
+  return AeroWing{w.name, w.left ? mirror_lattice(g.lattice) : std::move(g.lattice), std::move(motion), w.left,
+                  std::move(g.parts)};
 }
 
 }  // namespace
@@ -87,7 +105,7 @@ CaseModel build_case_model(const CaseSpec& spec) {
   Planform planform = first.planform;
   AeroWing placed = placed_wing(spec.wing, std::move(first));
   CaseModel model{std::move(placed.name), std::move(planform), std::move(placed.lattice), std::move(placed.motion),
-                  spec.wing.wings(), placed.mirrored, {}, 0.0};
+                  spec.wing.wings(), placed.mirrored, std::move(placed.parts), {}, 0.0};
   for (const CaseWing& w : spec.more_wings) {
     WingGeometry g = wing_geometry(spec, w.wing, w.motion);
     model.more_area += w.wing.wings() * g.planform.area();
@@ -97,7 +115,7 @@ CaseModel build_case_model(const CaseSpec& spec) {
 }
 
 std::vector<AeroWing> CaseModel::aero_wings() const {
-  std::vector<AeroWing> all{AeroWing{name, lattice, motion, first_mirrored}};
+  std::vector<AeroWing> all{AeroWing{name, lattice, motion, first_mirrored, first_parts}};
   all.insert(all.end(), more_wings.begin(), more_wings.end());
   return all;
 }

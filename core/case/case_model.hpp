@@ -23,6 +23,7 @@ struct CaseModel {
   std::shared_ptr<const Motion> motion;  // of the (first) right wing, placed at its root
   int wings = 1;                         // 2 for a symmetric pair
   bool first_mirrored = false;           // the first wing is a side = "left" wing (AeroWing::mirrored)
+  WingParts first_parts;                 // of the first wing (AeroWing::parts)
   std::vector<AeroWing> more_wings;      // the case's other [[wing]] tables, placed at their roots
   double more_area = 0;                  // their planform area, mirror images included, m^2
 

@@ -41,6 +41,12 @@ inline constexpr EnumNames<PlanformKind, 5> kPlanformNames{{{"rectangle", Planfo
                                                             {"moth_forewing", PlanformKind::MothForewing},
                                                             {"moth_hindwing", PlanformKind::MothHindwing}}};
 
+// One entry of `parts`: a named region of the wing's lattice whose loads are reported apart.
+struct WingPartSpec {
+  std::string name;                      // in wings.csv and summary.json, in place of the wing's
+  PlanformKind planform = PlanformKind::MothForewing;  // an outline of its own: moth_forewing or moth_hindwing
+};
+
 // [wing]: a named planform, or sections (taper, sweep, dihedral, twist) that replace it; either with a camber line.
 struct WingSpec {
   // A [[wing]] table's own keys (docs/case-format.md, Several wings); the single [wing] is "right" at the origin.
@@ -57,6 +63,8 @@ struct WingSpec {
   bool moth_part() const { return planform == PlanformKind::MothForewing || planform == PlanformKind::MothHindwing; }
   std::optional<SectionedWing> sections;  // `sections`, with the camber line; replaces planform, span, chord
   CamberLine camber;             // `camber` (flat by default); a sectioned wing holds its own
+  std::vector<WingPartSpec> parts;  // `parts`: the lattice's panels split among them; empty: the wing is one
+  std::string parts_where;          // "<file>:<line>: [wing] parts", for the check of the panels
 
   int wings() const { return symmetric ? 2 : 1; }
   double semispan() const { return symmetric ? 0.5 * span : span; }  // root to tip of one wing (not sections)

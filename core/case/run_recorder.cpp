@@ -37,10 +37,11 @@ void RunRecorder::record(const CaseStep& step) {
   if (step.coupling && !step.coupling->converged && first_nonconvergence_.empty())
     first_nonconvergence_ = describe_nonconvergence(*step.coupling, step.beat.t, run_.spec().coupling);
   summary_.rows.push_back(step.forces);
+  const std::vector<WingRow> rows = wing_rows(step.snapshot);
   if (summary_.wing_names.empty())
-    for (const WingSnapshot& w : step.snapshot.wings) summary_.wing_names.push_back(w.name);
-  std::vector<WingForceRow>& wing_rows = summary_.wing_rows.emplace_back();
-  for (const WingSnapshot& w : step.snapshot.wings) wing_rows.push_back(wing_force_row(w));
+    for (const WingRow& row : rows) summary_.wing_names.emplace_back(row.name);
+  std::vector<WingForceRow>& forces = summary_.wing_rows.emplace_back();
+  for (const WingRow& row : rows) forces.push_back(row.forces);
   beat_rows_.push_back(step.beat);
   if (run_.spec().wake.model == WakeModel::particles) particle_impulse_.push_back(linear_impulse(step.snapshot.particles));
 }

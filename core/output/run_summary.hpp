@@ -39,7 +39,7 @@ struct RunSummary {
   std::vector<std::string> warnings;
   std::vector<std::string> outputs;  // the files written into the output directory
   std::vector<ForceRow> rows;  // the steps done
-  std::vector<std::string> wing_names;               // the snapshot's wings: real ones, then mirror images
+  std::vector<std::string> wing_names;               // the rows of wings.csv at a step (wing_rows())
   std::vector<std::vector<WingForceRow>> wing_rows;  // per step done: one row per wing, in wing_names' order
   std::optional<WingBeatSummary> wing_beat;  // root-angle motions: the last wing beat (core/output/wing_beat.hpp)
   std::optional<ParticleWakeReport> particle_wake;  // wake model particles (core/output/particle_wake_report.hpp)

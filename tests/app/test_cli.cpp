@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -133,6 +134,20 @@ TEST_F(Cli, CheckPrintsWhatThePeerCaseDescribes) {
   EXPECT_NE(r.out.find("wake      free"), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, CheckCountsThePanelsOfEachPart) {
+  // manduca_forehind_free.toml: the combined wing's 6 x 12 panels split between forewing and hindwing.
+  const Result r = flapsim(std::string("check '") + FLAPSIM_CASES_DIR + "/manduca_forehind_free.toml'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string key = "parts     right: forewing ";
+  const auto at = r.out.find(key);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  int fore = 0, hind = 0;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at + key.size(), "%d panels, hindwing %d panels", &fore, &hind), 2) << r.out;
+  EXPECT_EQ(fore + hind, 72);
+  EXPECT_GT(hind, 0);
+  EXPECT_GT(fore, hind);  // 72 % of the area
+}
+
 // One bad-input kind: the case (and any file beside it), and what the error line must say after
 // "flapsim: error: <file>:<line>: ".
 struct BadInput {
@@ -175,6 +190,27 @@ std::vector<BadInput> bad_inputs() {
       {"section_panels", "span = 0.4\nchord = 0.1\nsymmetric = true\n[lattice]\nchordwise = 2\nspanwise = 3",
        "sections = [{y = 0.0, chord = 0.1}, {y = 0.1, chord = 0.08}, {y = 0.2, chord = 0.05}]\n[lattice]\n"
        "chordwise = 2\nspanwise = 1001", "", "", "case", "[lattice] spanwise: expected an integer in [1, 1000], got 1001"},
+      {"parts_one", "symmetric = true", "symmetric = true\nparts = [{ name = \"fore\", planform = \"moth_forewing\" }]", "",
+       "", "case", "[wing] parts: expected two or more parts (one part is the wing itself)"},
+      {"parts_planform", "symmetric = true",
+       "symmetric = true\nparts = [{ name = \"a\", planform = \"rectangle\" }, { name = \"b\", planform = \"moth_hindwing\" }]",
+       "", "", "case", "[wing.parts[1]] planform: expected a planform with an outline of its own: moth_forewing or moth_hindwing"},
+      {"parts_name", "symmetric = true",
+       "symmetric = true\nparts = [{ name = \"a b\", planform = \"moth_forewing\" }, { name = \"b\", planform = \"moth_hindwing\" }]",
+       "", "", "case",
+       "[wing.parts[1]] name: expected 1 to 64 letters, digits, '_' or '-' (it names the part in wings.csv), got \"a b\""},
+      {"parts_twice", "symmetric = true",
+       "symmetric = true\nparts = [{ name = \"a\", planform = \"moth_forewing\" }, { name = \"a\", planform = \"moth_hindwing\" }]",
+       "", "", "case", "[wing.parts[2]] name: a part named \"a\" is given twice"},
+      {"parts_cover", "symmetric = true",
+       "symmetric = true\nparts = [{ name = \"a\", planform = \"moth_forewing\" }, { name = \"b\", planform = \"moth_hindwing\" }]",
+       // The moth's parts on the 0.2 m x 0.1 m rectangle: the first panel's centre, (0.025, 0.033) m, lies behind the
+       // moth's trailing edge (x = 0.015 m at that station).
+       "", "", "case", "[wing] parts: panel (chordwise 1, spanwise 1) lies in none of the parts; expected parts that cover the wing"},
+      {"parts_wing_name", wing_and_motion,
+       two_wings("a", "b").replace(two_wings("a", "b").find("name = \"a\"\n") + 11, 0,
+                                   "parts = [{ name = \"b\", planform = \"moth_forewing\" }, { name = \"c\", planform = \"moth_hindwing\" }]\n"),
+       "", "", "case", "[wing[2]] name: \"b\" is already the name of a part of a wing (<case>:9: [wing[1]] name)"},
       {"camber_name", "symmetric = true", "symmetric = true\ncamber = \"naca24x2\"", "", "", "case",
        "[wing] camber: unknown camber 'naca24x2': expected a NACA 4-digit name such as \"naca2412\" or a table of (x/c, z/c)"},
       {"camber_table", "symmetric = true",

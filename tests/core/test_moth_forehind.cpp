@@ -14,6 +14,7 @@
 #include "core/io/csv_table.hpp"
 #include "core/io/shipped_data.hpp"
 #include "core/io/staged_output.hpp"
+#include "core/output/wings_csv.hpp"
 #include "tests/core/test_case_files.hpp"
 
 namespace flapsim {
@@ -59,7 +60,7 @@ TEST_F(MothOutlines, EveryPointOfTheCombinedWingLiesInExactlyOneOfThem) {
 
 // The shipped pair on a coarse lattice with a prescribed wake: `steps` steps.
 CaseSpec coarse_forehind(int steps) {
-  CaseSpec spec = load_case(asset_path("cases/manduca_forehind_forced.toml"));
+  CaseSpec spec = load_case(asset_path("cases/manduca_forehind_split.toml"));
   spec.lattice.n_chord = 3;
   spec.lattice.n_span = 6;
   spec.wake.model = WakeModel::prescribed;
@@ -118,6 +119,7 @@ TEST(MothForeHind, ARootAnglePhaseLeadsEveryAngle) {
 struct FreeRun {
   std::vector<double> tip;
   std::vector<WingSnapshot> last;
+  AeroSnapshot last_snapshot;
 };
 FreeRun free_run(const std::string& asset, int steps) {
   // manduca_free.toml's coupling, for either case
@@ -132,6 +134,7 @@ FreeRun free_run(const std::string& asset, int steps) {
     EXPECT_TRUE(s.coupling && s.coupling->converged) << asset << ", step " << s.index;
     r.tip.push_back(s.coupling ? s.coupling->tip_deflection : 0.0);
     r.last = s.snapshot.wings;
+    r.last_snapshot = s.snapshot;
     return true;
   });
   return r;
@@ -142,7 +145,7 @@ TEST(MothForeHind, TheFreePairBendsTheOneStructureAsTheCombinedWingDoes) {
   // structure under the combined wing bends alike at the start of the downstroke, where the inertial load
   // dominates: the largest deflection within 5 % at steps 2 to 5 (measured: within 2 %). Step 1 follows the
   // impulsive start, whose loads the cut changes most (11 % there), and is not compared.
-  const FreeRun pair = free_run("cases/manduca_forehind_forced.toml", 6);
+  const FreeRun pair = free_run("cases/manduca_forehind_split.toml", 6);
   const FreeRun whole = free_run("cases/manduca_free.toml", 6);
   ASSERT_EQ(pair.tip.size(), 6u);
   for (std::size_t k = 2; k < pair.tip.size(); ++k) EXPECT_NEAR(pair.tip[k], whole.tip[k], 0.05 * whole.tip[k]) << k;
@@ -158,6 +161,35 @@ TEST(MothForeHind, TheFreePairBendsTheOneStructureAsTheCombinedWingDoes) {
     return m;
   };
   EXPECT_GT(largest(pair.last[1].deflection), 0.0);  // the hindwing moves with the structure
+}
+
+TEST(MothForeHind, TheOneSurfacePairIsTheCombinedWingWithItsLoadsSplit) {
+  // manduca_forehind_free.toml flies the combined wing's lattice and structure: the same deflections as
+  // manduca_free.toml to the last bit (same inputs, same arithmetic), and wings.csv's rows are the fore and
+  // hind wings of each side, adding up to the side's loads; the forewing, 72 % of the area with the leading
+  // edge, carries most of the lift.
+  const FreeRun parts = free_run("cases/manduca_forehind_free.toml", 4);
+  const FreeRun whole = free_run("cases/manduca_free.toml", 4);
+  ASSERT_EQ(parts.tip.size(), 4u);
+  for (std::size_t k = 0; k < parts.tip.size(); ++k) EXPECT_EQ(parts.tip[k], whole.tip[k]) << k;
+  EXPECT_GT(whole.tip.back(), 1e-5);
+  const std::vector<WingRow> rows = wing_rows(parts.last_snapshot);
+  const std::vector<std::string> names = {"forewing", "hindwing", "forewing (mirror)", "hindwing (mirror)"};
+  ASSERT_EQ(rows.size(), names.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(rows[k].name, names[k]);
+  ASSERT_EQ(parts.last.size(), 2u);
+  for (std::size_t w = 0; w < 2; ++w) {
+    const WingSnapshot& side = parts.last[w];
+    const WingSnapshot& combined = whole.last[w];
+    EXPECT_EQ(side.loads.force_i, combined.loads.force_i) << side.name;
+    const WingForceRow all = wing_force_row(side.loads, side.placement);
+    for (std::size_t c = 0; c < WingForceRow::kColumns; ++c)
+      EXPECT_NEAR(rows[2 * w].forces.values[c] + rows[2 * w + 1].forces.values[c], all.values[c],
+                  1e-12 * (std::abs(all.values[c]) + 1e-6))
+          << side.name << ", " << WingForceRow::kHeader[c];
+  }
+  const double fore_lift = rows[0].forces.values[6], hind_lift = rows[1].forces.values[6];
+  EXPECT_GT(std::abs(fore_lift), std::abs(hind_lift));
 }
 
 TEST(MothForeHindErrors, TheWingsOfOneStructureMoveAlike) {

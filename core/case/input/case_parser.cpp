@@ -20,9 +20,21 @@ void parse_wing_tables(const TomlSection& top, const std::filesystem::path& dir,
   std::vector<CaseWing> wings;
   for (const TomlSection& t : tables) {
     CaseWing w = parse_wing_table(t, dir);
-    for (const CaseWing& other : wings)
+    // wings.csv names every wing, or each part of a wing with parts: one name for one row.
+    std::vector<std::string> names{w.wing.name};
+    for (const WingPartSpec& p : w.wing.parts) names.push_back(p.name);
+    for (const CaseWing& other : wings) {
       if (other.wing.name == w.wing.name)
         t.fail("name", "\"" + w.wing.name + "\" is already the name of a wing (" + other.wing.where + ")");
+      for (const std::string& name : names)
+        for (const WingPartSpec& p : other.wing.parts)
+          if (p.name == name)
+            t.fail(name == w.wing.name ? "name" : "parts",
+                   "\"" + name + "\" is already the name of a part of a wing (" + other.wing.where + ")");
+      for (std::size_t k = 1; k < names.size(); ++k)
+        if (names[k] == other.wing.name)
+          t.fail("parts", "\"" + names[k] + "\" is already the name of a wing (" + other.wing.where + ")");
+    }
     if (!wings.empty() && w.wing.symmetric != wings.front().wing.symmetric)
       t.fail("symmetric", "expected the first wing's " + std::string(wings.front().wing.symmetric ? "true" : "false") +
                               ": all wings are symmetric or none is (give a one-sided wing's mirror image as a "

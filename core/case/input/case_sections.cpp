@@ -113,6 +113,37 @@ std::vector<WingSection> parse_sections(const TomlSection& s) {
   return sections;
 }
 
+// A name that can stand in a CSV field and a file name: 1 to 64 letters, digits, '_' or '-'.
+std::string plain_name(const TomlSection& s, std::string_view key, std::string_view what) {
+  const std::optional<std::string> name = s.optional_string(key);
+  if (!name) s.fail(key, "missing required key (expected the " + std::string(what) + "'s name)");
+  const bool plain = !name->empty() && name->size() <= 64 &&
+                     std::all_of(name->begin(), name->end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '_' || ch == '-'; });
+  if (!plain)
+    s.fail(key, "expected 1 to 64 letters, digits, '_' or '-' (it names the " + std::string(what) + " in wings.csv), got \"" + *name + "\"");
+  return *name;
+}
+
+// `parts = [{name, planform}, ...]`: the regions of the lattice whose loads are reported apart.
+std::vector<WingPartSpec> parse_parts(const TomlSection& s) {
+  std::vector<WingPartSpec> parts;
+  for (const TomlSection& t : s.tables_or_empty("parts")) {
+    WingPartSpec p;
+    p.name = plain_name(t, "name", "part");
+    for (const WingPartSpec& q : parts)
+      if (q.name == p.name) t.fail("name", "a part named \"" + p.name + "\" is given twice");
+    const std::optional<PlanformKind> planform = t.optional_choice("planform", kPlanformNames);
+    if (!planform) t.fail("planform", "missing required key (expected moth_forewing or moth_hindwing)");
+    p.planform = *planform;
+    if (p.planform != PlanformKind::MothForewing && p.planform != PlanformKind::MothHindwing)
+      t.fail("planform", "expected a planform with an outline of its own: moth_forewing or moth_hindwing");
+    t.reject_unknown_keys();
+    parts.push_back(std::move(p));
+  }
+  if (parts.size() == 1) s.fail("parts", "expected two or more parts (one part is the wing itself)");
+  return parts;
+}
+
 }  // namespace
 
 std::filesystem::path resolve_input_path(const TomlSection& section, std::string_view key,
@@ -146,6 +177,8 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
   WingSpec w;
   w.symmetric = s.boolean_or("symmetric", w.symmetric);
   w.camber = parse_camber(s);
+  w.parts = parse_parts(s);
+  w.parts_where = s.where("parts");
   if (s.has("sections")) {
     for (const char* key : {"planform", "span", "chord", "model"})
       if (s.has(key)) s.fail(key, "the sections give the wing's shape; remove this key or the sections");
@@ -172,11 +205,7 @@ WingSpec parse_wing_section(const TomlSection& s, const std::filesystem::path& c
 
 CaseWing parse_wing_table(const TomlSection& s, const std::filesystem::path& case_dir) {
   CaseWing w;
-  const std::optional<std::string> name = s.optional_string("name");
-  if (!name) s.fail("name", "missing required key (expected the wing's name)");
-  const bool plain = !name->empty() && name->size() <= 64 &&
-                     std::all_of(name->begin(), name->end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '_' || ch == '-'; });
-  if (!plain) s.fail("name", "expected 1 to 64 letters, digits, '_' or '-' (it names the wing in wings.csv), got \"" + *name + "\"");
+  const std::string name = plain_name(s, "name", "wing");
   const std::optional<bool> left = s.optional_choice("side", kWingSideNames);
   Vec3 root = Vec3::Zero();
   if (s.has("root")) {
@@ -190,7 +219,7 @@ CaseWing parse_wing_table(const TomlSection& s, const std::filesystem::path& cas
   }
   if (auto motion = s.optional_table("motion")) w.motion = parse_motion_section(*motion, case_dir);
   w.wing = parse_wing_section(s, case_dir);
-  w.wing.name = *name;
+  w.wing.name = name;
   w.wing.root = root;
   w.wing.left = left.value_or(false);
   w.wing.where = s.where("name");
